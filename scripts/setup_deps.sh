@@ -1,0 +1,20 @@
+#!/usr/bin/env bash
+# Installs the Debian packages demcal needs that are missing; does nothing when all are there.
+# Works as root, uses sudo otherwise.
+set -euo pipefail
+pkgs=(build-essential cmake git pkg-config libeigen3-dev libceres-dev libnlopt-cxx-dev libhdf5-dev
+      libyaml-cpp-dev libgtest-dev libgmock-dev libbenchmark-dev)
+missing=()
+for p in "${pkgs[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "setup_deps: all ${#pkgs[@]} packages present"
+  exit 0
+fi
+echo "setup_deps: installing ${missing[*]}"
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -q
+$SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"

@@ -1,0 +1,17 @@
+# One helper adds a GoogleTest executable and registers its tests with CTest.
+# demcal_add_test(NAME name SOURCES a.cpp b.cpp LIBS lib... [LABELS l...])
+function(demcal_add_test)
+  cmake_parse_arguments(T "" "NAME" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${T_NAME} ${T_SOURCES})
+  target_link_libraries(${T_NAME} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main demcal_warnings)
+  target_compile_definitions(${T_NAME} PRIVATE DEMCAL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  if(NOT T_LABELS)
+    set(T_LABELS unit)
+  endif()
+  gtest_discover_tests(${T_NAME} PROPERTIES LABELS "${T_LABELS}" DISCOVERY_TIMEOUT 60)
+endfunction()
+
+add_subdirectory(core_dem)
+add_subdirectory(io)
+add_subdirectory(experiments)
+add_subdirectory(calibrate)
