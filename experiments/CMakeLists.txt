@@ -1,6 +1,15 @@
 # Laboratory protocols on the engine (triaxial CTC), the macro analysis, studies.
 add_library(demcal_experiments
   src/placeholder.cpp
+  src/analysis/analyze.cpp
+  src/analysis/elastic_moduli.cpp
+  src/analysis/envelope.cpp
+  src/analysis/failure_point.cpp
+  src/analysis/linear_fit.cpp
+  src/analysis/loading_path.cpp
+  src/analysis/plastic_flow.cpp
+  src/analysis/strain_window_filter.cpp
+  src/analysis/stress_strain.cpp
 )
 target_include_directories(demcal_experiments PUBLIC include)
 target_link_libraries(demcal_experiments PUBLIC demcal_core_dem demcal_io PRIVATE demcal_warnings)
