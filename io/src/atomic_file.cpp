@@ -1,0 +1,78 @@
+// POSIX temp-file + fsync + rename for text output; directory creation with clear errors.
+#include "demcal/io/atomic_file.hpp"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace demcal::io {
+namespace {
+
+[[noreturn]] void fail(const std::string& path, const std::string& what, int err) {
+  throw std::runtime_error("cannot write \"" + path + "\": " + what + ": " + std::strerror(err));
+}
+
+}  // namespace
+
+void write_text_atomic(const std::string& path, const std::string& text) {
+  const std::string temp = path + ".tmp." + std::to_string(::getpid());
+  int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) fail(path, "cannot create temporary file \"" + temp + "\"", errno);
+  const char* data = text.data();
+  std::size_t left = text.size();
+  while (left > 0) {
+    ssize_t n = ::write(fd, data, left);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      const int err = errno;
+      ::close(fd);
+      std::remove(temp.c_str());
+      fail(path, "write to \"" + temp + "\" failed", err);
+    }
+    data += n;
+    left -= static_cast<std::size_t>(n);
+  }
+  if (::fsync(fd) != 0 || ::close(fd) != 0) {
+    const int err = errno;
+    std::remove(temp.c_str());
+    fail(path, "flushing \"" + temp + "\" failed", err);
+  }
+  if (std::rename(temp.c_str(), path.c_str()) != 0) {
+    const int err = errno;
+    std::remove(temp.c_str());
+    fail(path, "rename from \"" + temp + "\" failed", err);
+  }
+}
+
+void ensure_directory(const std::string& dir) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (fs::exists(dir, ec)) {
+    if (!fs::is_directory(dir, ec)) {
+      throw std::runtime_error("cannot use \"" + dir + "\" as a directory: it is a file");
+    }
+  } else if (!fs::create_directories(dir, ec) && ec) {
+    throw std::runtime_error("cannot create directory \"" + dir + "\": " + ec.message());
+  }
+  if (::access(dir.c_str(), W_OK | X_OK) != 0) {
+    throw std::runtime_error("directory \"" + dir + "\" is not writable: " + std::strerror(errno));
+  }
+}
+
+std::string read_text_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error("cannot read \"" + path + "\": " + std::strerror(errno));
+  std::ostringstream out;
+  out << in.rdbuf();
+  if (in.bad()) throw std::runtime_error("cannot read \"" + path + "\": " + std::strerror(errno));
+  return out.str();
+}
+
+}  // namespace demcal::io

@@ -1,0 +1,93 @@
+// write_text_atomic and ensure_directory against the file system: content lands whole under the
+// final name, no temp file is left, and failures name the path and the system's reason.
+#include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "demcal/io/atomic_file.hpp"
+#include "temp_dir.hpp"
+
+namespace demcal::io {
+namespace {
+
+namespace fs = std::filesystem;
+
+TEST(AtomicFile, WritesAndReplaces) {
+  testing::TempDir tmp;
+  const std::string file = tmp.file("report.txt");
+  write_text_atomic(file, "first\n");
+  write_text_atomic(file, "second\n");
+  EXPECT_EQ(read_text_file(file), "second\n");
+  EXPECT_EQ(std::distance(fs::directory_iterator(tmp.path()), fs::directory_iterator{}), 1);
+}
+
+TEST(AtomicFile, MissingDirectoryThrowsWithPath) {
+  testing::TempDir tmp;
+  const std::string file = tmp.file("no_such_dir/report.txt");
+  try {
+    write_text_atomic(file, "x");
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    const std::string what = e.what();
+    EXPECT_EQ(what.rfind("cannot write \"" + file + "\"", 0), 0u) << what;
+    EXPECT_NE(what.find("No such file or directory"), std::string::npos) << what;
+  }
+}
+
+// A parent that is a regular file cannot hold the file, for any user including root.
+TEST(AtomicFile, ParentIsAFileThrowsWithPath) {
+  testing::TempDir tmp;
+  const std::string blocker = tmp.file("a_file");
+  std::ofstream(blocker) << "x";
+  const std::string file = blocker + "/report.txt";
+  try {
+    write_text_atomic(file, "x");
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find(file), std::string::npos) << what;
+    EXPECT_NE(what.find("Not a directory"), std::string::npos) << what;
+  }
+}
+
+// A read-only directory; skipped as root, whom permission bits do not bind.
+TEST(AtomicFile, UnwritableDirectoryThrowsWithPath) {
+  if (::geteuid() == 0) GTEST_SKIP() << "permission bits do not bind root";
+  testing::TempDir tmp;
+  const std::string locked = tmp.file("locked");
+  fs::create_directory(locked);
+  ::chmod(locked.c_str(), 0500);
+  try {
+    write_text_atomic(locked + "/report.txt", "x");
+    ADD_FAILURE() << "expected a throw";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find(locked + "/report.txt"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("Permission denied"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(ensure_directory(locked), std::runtime_error);
+  ::chmod(locked.c_str(), 0700);
+}
+
+TEST(AtomicFile, EnsureDirectory) {
+  testing::TempDir tmp;
+  const std::string dir = tmp.file("a/b/c");
+  ensure_directory(dir);
+  EXPECT_TRUE(fs::is_directory(dir));
+  ensure_directory(dir);  // existing is fine
+  const std::string file = tmp.file("plain");
+  std::ofstream(file) << "x";
+  try {
+    ensure_directory(file);
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()), "cannot use \"" + file + "\" as a directory: it is a file");
+  }
+  EXPECT_THROW(ensure_directory(file + "/sub"), std::runtime_error);
+  EXPECT_THROW(read_text_file(tmp.file("absent")), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace demcal::io
