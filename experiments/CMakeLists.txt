@@ -10,6 +10,7 @@ add_library(demcal_experiments
   src/analysis/plastic_flow.cpp
   src/analysis/strain_window_filter.cpp
   src/analysis/stress_strain.cpp
+  src/analysis/triaxial_series_io.cpp
 )
 target_include_directories(demcal_experiments PUBLIC include)
 target_link_libraries(demcal_experiments PUBLIC demcal_core_dem demcal_io PRIVATE demcal_warnings)

@@ -6,5 +6,6 @@ demcal_add_test(NAME test_analysis
     test_analysis_failure_point.cpp
     test_analysis_linear_fit.cpp
     test_analysis_plastic_flow.cpp
+    test_analysis_series_io.cpp
     test_analysis_stress_strain.cpp
   LIBS demcal_experiments)
