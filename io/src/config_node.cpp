@@ -240,8 +240,7 @@ std::vector<double> ConfigNode::quantity_list(const std::string& key, Dim dim, R
   auto v = lookup(key, true);
   if (!v) return out;
   if (!v->IsSequence()) {
-    diagnostics_->error(path_of(key), "expected a list of " + dim_name(dim).substr(2) +
-                                          " values like [" + example_for(dim) + ", " +
+    diagnostics_->error(path_of(key), "expected a list like [" + example_for(dim) + ", " +
                                           example_for(dim) + "], got " + kind_of(*v));
     return out;
   }

@@ -120,6 +120,7 @@ count: 2.5
 flag: maybe
 items: 3
 nums: [1, x]
+angles: 30 deg
 sub: 5
 )",
                                        "t.yaml", diag);
@@ -128,6 +129,7 @@ sub: 5
   root.boolean("flag");
   root.list("items");
   root.number_list("nums");
+  root.quantity_list("angles", Dim::Angle);
   ConfigNode sub = root.child("sub");
   sub.number("a");
   sub.number("b");
@@ -139,6 +141,7 @@ sub: 5
       "flag: expected true or false, got \"maybe\"",
       "items: expected a list, got \"3\"",
       "nums[1]: expected a plain number like \"0.5\", got \"x\"",
+      "angles: expected a list like [30 deg, 30 deg], got \"30 deg\"",
       "sub: expected a map of keys, got \"5\"",
       "missing: missing required key",
   };
