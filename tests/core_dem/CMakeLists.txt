@@ -1,1 +1,5 @@
-# tests for core_dem
+# Engine tests: analytic contact answers, brute-force oracles, determinism.
+demcal_add_test(NAME test_core_dem
+  SOURCES test_linear_contact.cpp test_parallel_bond.cpp test_neighbor_search.cpp
+          test_assembly.cpp
+  LIBS demcal_core_dem)

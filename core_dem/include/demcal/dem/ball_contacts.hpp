@@ -1,0 +1,43 @@
+// Ball-ball contact slots as flat arrays: one slot per candidate pair from the neighbour
+// search (plus every bonded pair), with the contact history (shear force, bond state) that
+// must survive list rebuilds, and the per-step outputs the gather step reads.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "demcal/dem/vec3.hpp"
+
+namespace demcal::dem {
+
+struct BallContacts {
+  std::vector<std::uint32_t> i, j;  // i < j; normal n points from i to j
+  // History.
+  std::vector<Vec3> shear;  // linear shear force on j
+  // Bond state: allocated only once a scene installs bonds (empty otherwise).
+  std::vector<std::uint8_t> bonded;
+  std::vector<double> bond_fn;  // tension positive
+  std::vector<Vec3> bond_fs;    // shear force on j
+  std::vector<double> bond_mt;  // twisting moment on j about n
+  std::vector<Vec3> bond_mb;    // bending moment on j
+  // Outputs of the last step.
+  std::vector<Vec3> force;     // total force on j (on i: minus this)
+  std::vector<Vec3> torque_i;  // total moment on i
+  std::vector<Vec3> torque_j;
+  std::vector<double> fn;           // linear normal force (0 when not touching)
+  std::vector<std::uint8_t> broke;  // set in the step a bond broke
+
+  // Per-body adjacency for the fixed-order gather: entries (slot << 1 | side), side 1 = j.
+  std::vector<std::uint32_t> adj_start, adj;
+
+  bool has_bonds() const { return !bonded.empty(); }
+  std::size_t size() const { return i.size(); }
+
+  // Replaces the slots by `pairs` (sorted keys) plus every still-bonded old pair, carrying
+  // history over for pairs present before. Rebuilds the adjacency for n_bodies.
+  void rebuild(const std::vector<std::uint64_t>& pairs, std::size_t n_bodies);
+
+  void enable_bonds();
+};
+
+}  // namespace demcal::dem

@@ -1,0 +1,51 @@
+// Candidate pairs for ball-ball contacts: cell lists per size class, so the search stays O(N)
+// at large radius ratios (the paper's 11:1). A body of class a meets a body of class b >= a
+// by looking into the 27 cells around it in class b's grid, whose cells are sized for b.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "demcal/dem/vec3.hpp"
+
+namespace demcal::dem {
+
+class NeighborSearch {
+ public:
+  // All pairs (i < j) with |x_i - x_j| - r_i - r_j < skin, as keys (i << 32 | j), sorted.
+  // The result does not depend on the number of threads.
+  void find_pairs(const std::vector<Vec3>& pos, const std::vector<double>& radius, double skin,
+                  std::vector<std::uint64_t>& pairs);
+
+  int size_classes() const { return static_cast<int>(grids_.size()); }
+
+ private:
+  struct Grid {
+    double cell = 0.0;
+    Vec3 origin;
+    int nx = 0, ny = 0, nz = 0;
+    double r_max = 0.0;
+    std::vector<std::uint32_t> start;   // CSR offsets, size cells + 1
+    std::vector<std::uint32_t> bodies;  // body indices, cell by cell, increasing within a cell
+  };
+  std::vector<Grid> grids_;
+  std::vector<int> body_class_;
+  std::vector<std::uint32_t> cell_of_;
+  std::vector<std::vector<std::uint64_t>> thread_pairs_;
+};
+
+// Reference: every pair checked, O(N^2). For tests.
+std::vector<std::uint64_t> brute_force_pairs(const std::vector<Vec3>& pos,
+                                             const std::vector<double>& radius, double skin);
+
+inline std::uint64_t pair_key(std::uint32_t i, std::uint32_t j) {
+  return (static_cast<std::uint64_t>(i) << 32) | j;
+}
+inline std::uint32_t pair_first(std::uint64_t k) {
+  return static_cast<std::uint32_t>(k >> 32);
+}
+inline std::uint32_t pair_second(std::uint64_t k) {
+  return static_cast<std::uint32_t>(k);
+}
+
+}  // namespace demcal::dem

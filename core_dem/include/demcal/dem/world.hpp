@@ -1,0 +1,119 @@
+// The DEM world: bodies, ball-ball contacts, analytic walls and the time stepping that ties
+// them together (neighbour rebuilds, contact forces, fixed-order gather, local damping,
+// central-difference integration, servo walls, guards). It owns the simulation state; the
+// protocols in experiments/ drive it stage by stage.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "demcal/dem/ball_contacts.hpp"
+#include "demcal/dem/bodies.hpp"
+#include "demcal/dem/contact_law.hpp"
+#include "demcal/dem/errors.hpp"
+#include "demcal/dem/neighbor_search.hpp"
+#include "demcal/dem/walls.hpp"
+
+namespace demcal::dem {
+
+struct WorldSettings {
+  double local_damping = 0.7;         // alpha; 0.7 for quasi-static work, 0 for dynamics
+  Vec3 gravity{};                     // m/s^2
+  bool rotation = true;               // false: no body rotates (spins never integrated)
+  double fixed_dt = 0.0;              // s; 0 selects the automatic critical step
+  double dt_safety = 0.8;             // global dt = safety * min_i sqrt(m_i / k_i)
+  double skin = 0.0;                  // m; 0 selects 0.4 * smallest radius
+  double max_overlap_fraction = 0.5;  // of the smaller radius; beyond it the run stops
+  bool density_scaling = false;     // inertial masses scaled so each body's critical step is equal
+  double density_scaling_dt = 0.0;  // s, the step density scaling aims at (required when on)
+};
+
+// Energy bookkeeping with real masses (J).
+struct Energies {
+  double kinetic = 0.0;
+  double strain = 0.0;  // linear springs + bonds + walls
+};
+
+class World {
+ public:
+  Bodies bodies;
+  std::vector<PlaneWall> planes;
+  std::optional<CylinderWall> cylinder;
+  LinearLaw ball_law;
+  std::optional<ParallelBondLaw> bond_law;  // set before install_bonds
+  WorldSettings settings;
+
+  // Advances n steps. Throws DemError (the state is then that of the failing step).
+  void step(long n = 1);
+
+  // Bonds every ball-ball pair with gap <= bond_gap, with zero initial bond force and moment.
+  // Requires bond_law. Returns the number of new bonds.
+  long install_bonds(double bond_gap);
+
+  // Marks the neighbour lists and the timestep stale (after editing bodies or radii).
+  void invalidate() {
+    stale_ = true;
+    dt_ = 0.0;
+  }
+  // Changes the ball-ball law between stages (e.g. generation friction -> test friction).
+  void set_ball_law(const LinearLaw& law) {
+    ball_law = law;
+    stale_ = true;
+  }
+
+  long step_count() const { return step_; }
+  double time() const { return time_; }
+  double dt() const { return dt_; }
+  std::string stage = "run";  // named in guard messages
+
+  const BallContacts& contacts() const { return contacts_; }
+  long rebuilds() const { return rebuilds_; }
+
+  // Diagnostics computed on demand (each a pass over bodies or contacts, deterministic).
+  double coordination_number() const;  // mean contacts per ball (ball-ball touching or bonded)
+  long bonds_intact() const;
+  long bonds_broken() const { return bonds_broken_; }
+  double unbalanced_force_ratio() const;  // mean |F_net| / mean |F_contact|
+  Energies energies() const;
+  double wall_stress(const PlaneWall& w) const { return w.stress; }
+  double plane_area(const PlaneWall& w) const;
+  double cylinder_height() const;
+
+ private:
+  template <bool Bonds, bool Rotation>
+  void step_impl(long n);
+  void rebuild();
+  void update_timestep();
+  template <bool Bonds>
+  void ball_ball_forces();
+  template <bool Rotation>
+  void integrate();
+  void update_walls();
+
+  BallContacts contacts_;
+  NeighborSearch search_;
+  std::vector<std::uint64_t> pairs_;
+  std::vector<Vec3> pos_at_rebuild_;
+  double skin_ = 0.0;
+  double dt_ = 0.0;
+  double time_ = 0.0;
+  long step_ = 0;
+  long rebuilds_ = 0;
+  long bonds_broken_ = 0;
+  bool stale_ = true;
+  double max_disp_ = 0.0;
+  double wall_drift_ = 0.0;
+  // Ball-wall history: shear force per (wall, body), wall 0..planes-1 then the cylinder.
+  std::vector<std::vector<Vec3>> wall_shear_;
+  // Fixed-block partial sums for deterministic wall reductions: [block][wall] {fn, k, f}.
+  struct WallPartial {
+    double fn = 0, k = 0;
+    Vec3 f;
+  };
+  std::vector<WallPartial> wall_partials_;
+  int n_walls() const { return static_cast<int>(planes.size()) + (cylinder ? 1 : 0); }
+};
+
+}  // namespace demcal::dem

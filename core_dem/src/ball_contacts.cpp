@@ -1,0 +1,100 @@
+// Rebuild of the ball-ball slot arrays: a sorted merge of the new candidate pairs with the old
+// slots, so history follows its pair and the slot order is (i, j) lexicographic.
+#include "demcal/dem/ball_contacts.hpp"
+
+#include "demcal/dem/neighbor_search.hpp"
+
+namespace demcal::dem {
+
+namespace {
+template <class T>
+void resize_all(std::size_t n, std::vector<T>& v) {
+  v.assign(n, T{});
+}
+}  // namespace
+
+void BallContacts::enable_bonds() {
+  if (has_bonds()) return;
+  const std::size_t n = size();
+  bonded.assign(n, 0);
+  bond_fn.assign(n, 0.0);
+  bond_fs.assign(n, Vec3{});
+  bond_mt.assign(n, 0.0);
+  bond_mb.assign(n, Vec3{});
+}
+
+void BallContacts::rebuild(const std::vector<std::uint64_t>& pairs, std::size_t n_bodies) {
+  const bool bonds = has_bonds();
+  BallContacts next;
+  const std::size_t old_n = size();
+  const std::size_t cap = pairs.size() + (bonds ? old_n / 4 : 0);
+  next.i.reserve(cap);
+  next.j.reserve(cap);
+  next.shear.reserve(cap);
+  if (bonds) {
+    next.bonded.reserve(cap);
+    next.bond_fn.reserve(cap);
+    next.bond_fs.reserve(cap);
+    next.bond_mt.reserve(cap);
+    next.bond_mb.reserve(cap);
+  }
+  std::size_t a = 0, b = 0;
+  auto push = [&](std::uint64_t key, std::size_t old) {
+    next.i.push_back(pair_first(key));
+    next.j.push_back(pair_second(key));
+    next.shear.push_back(old < old_n ? shear[old] : Vec3{});
+    if (bonds) {
+      const bool has = old < old_n && bonded[old];
+      next.bonded.push_back(has ? 1 : 0);
+      next.bond_fn.push_back(has ? bond_fn[old] : 0.0);
+      next.bond_fs.push_back(has ? bond_fs[old] : Vec3{});
+      next.bond_mt.push_back(has ? bond_mt[old] : 0.0);
+      next.bond_mb.push_back(has ? bond_mb[old] : Vec3{});
+    }
+  };
+  auto old_key = [&](std::size_t k) { return pair_key(i[k], j[k]); };
+  while (a < pairs.size() || b < old_n) {
+    if (b >= old_n || (a < pairs.size() && pairs[a] < old_key(b))) {
+      push(pairs[a++], old_n);
+    } else if (a >= pairs.size() || old_key(b) < pairs[a]) {
+      if (bonds && bonded[b]) push(old_key(b), b);  // bonded pairs stay while separated
+      ++b;
+    } else {
+      push(pairs[a], b);
+      ++a;
+      ++b;
+    }
+  }
+  const std::size_t n = next.i.size();
+  i.swap(next.i);
+  j.swap(next.j);
+  shear.swap(next.shear);
+  if (bonds) {
+    bonded.swap(next.bonded);
+    bond_fn.swap(next.bond_fn);
+    bond_fs.swap(next.bond_fs);
+    bond_mt.swap(next.bond_mt);
+    bond_mb.swap(next.bond_mb);
+  }
+  resize_all(n, force);
+  resize_all(n, torque_i);
+  resize_all(n, torque_j);
+  resize_all(n, fn);
+  resize_all(n, broke);
+
+  adj_start.assign(n_bodies + 1, 0);
+  for (std::size_t c = 0; c < n; ++c) {
+    ++adj_start[i[c] + 1];
+    ++adj_start[j[c] + 1];
+  }
+  for (std::size_t k = 1; k <= n_bodies; ++k) adj_start[k] += adj_start[k - 1];
+  adj.resize(adj_start[n_bodies]);
+  std::vector<std::uint32_t> fill(adj_start.begin(), adj_start.end() - 1);
+  for (std::size_t c = 0; c < n; ++c) {
+    const auto slot = static_cast<std::uint32_t>(c);
+    adj[fill[i[c]]++] = slot << 1;
+    adj[fill[j[c]]++] = (slot << 1) | 1u;
+  }
+}
+
+}  // namespace demcal::dem

@@ -1,0 +1,107 @@
+// Many-body checks: energy conservation of a frictionless undamped assembly (reference:
+// the conserved Hamiltonian of elastic collisions), a servo wall reaching and holding a target
+// stress, and bitwise identical states at 1 and 2 threads.
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include <cstring>
+#include <random>
+
+#include "scene_helpers.hpp"
+
+namespace demcal::dem {
+namespace {
+
+TEST(Assembly, FrictionlessUndampedConservesEnergy) {
+  // A frictionless packing compacted by servo walls to 20 kPa, then released undamped with
+  // the walls at rest: kinetic + strain energy must stay constant. (A dilute gas of
+  // colliding balls drifts more, 0.65 % over 1e5 steps at safety 0.8, from the force jump
+  // at each contact onset; that case belongs to the stability map.)
+  World w;
+  w.settings.local_damping = 0.7;
+  w.ball_law.effective_modulus = 1e7;
+  w.ball_law.friction = 0.0;
+  testing::add_box(w, 0.1, w.ball_law);
+  testing::random_packing(w, 300, 0.004, 0.008, 0.1, 21);
+  for (int k : {1, 3, 5}) {
+    w.planes[k].servo.enabled = true;
+    w.planes[k].servo.target_stress = 2e4;
+    w.planes[k].servo.max_speed = 0.2;
+  }
+  w.step(20000);
+  for (PlaneWall& p : w.planes) {
+    p.servo.enabled = false;
+    p.speed = 0.0;
+  }
+  w.settings.local_damping = 0.0;
+  std::mt19937_64 rng(2);
+  std::normal_distribution<double> v(0.0, 0.1);
+  for (Vec3& x : w.bodies.vel) x = {v(rng), v(rng), v(rng)};
+  w.step(1);
+  const Energies e0 = w.energies();
+  const double total0 = e0.kinetic + e0.strain;
+  double worst = 0.0;
+  for (int k = 0; k < 100; ++k) {
+    w.step(1000);
+    const Energies e = w.energies();
+    worst = std::max(worst, std::abs(e.kinetic + e.strain - total0) / total0);
+  }
+  EXPECT_GT(w.energies().kinetic, 0.1 * total0);  // the assembly really moves
+  EXPECT_LT(worst, 5e-3);
+}
+
+TEST(Assembly, ServoWallReachesAndHoldsTargetStress) {
+  World w;
+  w.settings.local_damping = 0.7;
+  w.ball_law.effective_modulus = 1e8;
+  w.ball_law.friction = 0.3;
+  LinearLaw wall = w.ball_law;
+  wall.friction = 0.0;
+  testing::add_box(w, 0.1, wall);
+  testing::random_packing(w, 300, 0.004, 0.008, 0.1, 4);
+  PlaneWall& top = w.planes[5];
+  top.servo.enabled = true;
+  top.servo.target_stress = 1e5;
+  top.servo.max_speed = 0.5;
+  w.step(40000);
+  double worst = 0.0;
+  for (int k = 0; k < 20; ++k) {
+    w.step(200);
+    worst = std::max(worst, std::abs(w.planes[5].stress / 1e5 - 1.0));
+  }
+  EXPECT_LT(worst, 5e-3);
+}
+
+TEST(Assembly, BitwiseIdenticalAtOneAndTwoThreads) {
+  auto run = [](int threads) {
+    omp_set_num_threads(threads);
+    World w;
+    w.ball_law.effective_modulus = 1e8;
+    w.ball_law.friction = 0.5;
+    ParallelBondLaw b;
+    b.effective_modulus = 1e6;
+    b.tensile_strength = 1e4;
+    b.cohesion = 1e4;
+    w.bond_law = b;
+    testing::add_box(w, 0.1, w.ball_law);
+    testing::random_packing(w, 1200, 0.002, 0.006, 0.1, 9);
+    w.planes[5].speed = 0.05;
+    w.step(3000);
+    w.install_bonds(5e-4);
+    w.step(7000);
+    return w;
+  };
+  const World a = run(1);
+  const World b = run(2);
+  omp_set_num_threads(omp_get_num_procs());
+  ASSERT_EQ(a.bodies.size(), b.bodies.size());
+  EXPECT_EQ(std::memcmp(a.bodies.pos.data(), b.bodies.pos.data(), sizeof(Vec3) * a.bodies.size()),
+            0);
+  EXPECT_EQ(std::memcmp(a.bodies.vel.data(), b.bodies.vel.data(), sizeof(Vec3) * a.bodies.size()),
+            0);
+  EXPECT_EQ(a.planes[5].normal_force, b.planes[5].normal_force);
+  EXPECT_GT(a.bonds_broken() + a.bonds_intact(), 0);
+}
+
+}  // namespace
+}  // namespace demcal::dem
