@@ -1,0 +1,98 @@
+// A triaxial scene as typed, validated values: materials (Table 1 of the paper), the
+// specimen (grading, porosity, generation friction, fidelity), the CTC protocol and the
+// numerics. Parsed from YAML by the io layer; the calibrator edits the YAML document by path
+// (e.g. "materials.ball_ball.friction") before parsing, so every scene value is a parameter.
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include <yaml-cpp/yaml.h>
+
+#include "demcal/dem/contact_law.hpp"
+
+namespace demcal::exp {
+
+// A grading curve: percent passing by mass against diameter, matrix lumped below a cut size.
+struct Grading {
+  std::string name;
+  std::vector<double> diameter;         // m, increasing
+  std::vector<double> percent_passing;  // 0..100, non-decreasing
+  double matrix_cut = 4.75e-3;          // m: finer than this is matrix
+  double matrix_ball_diameter = 4.7e-3;  // m, at full scale
+};
+
+// The rules that reduce the full-scale specimen (DESIGN.md §5).
+struct Fidelity {
+  std::string name;                 // ci, fast, standard, high, full
+  double specimen_diameter = 0.305;  // m
+  double specimen_height = 0.61;     // m
+  double matrix_ball_diameter = 4.7e-3;  // m (coarsened matrix at reduced levels)
+  double max_ball_diameter = 51.2e-3;    // m (grading truncated above)
+  double max_inertial_number = 1e-3;     // loading-rate limit of this level
+};
+
+struct Materials {
+  double density = 2150.0;  // kg/m3
+  dem::LinearLaw ball_ball;
+  bool bonded = false;
+  dem::ParallelBondLaw bond;
+  double bond_gap = 5e-4;  // m
+  dem::LinearLaw ball_facet;
+};
+
+struct SpecimenSpec {
+  std::string grading_name;
+  Grading grading;
+  double porosity = 0.2;               // PFC: 1 - ball volume / specimen volume
+  double generation_friction = 0.5;    // mu_gen
+  std::string fidelity_name = "ci";
+  Fidelity fidelity;
+};
+
+struct Protocol {
+  std::vector<double> confining_pressures;  // Pa
+  double max_axial_strain = 0.15;
+  std::vector<double> cycle_fractions{0.30, 0.55};  // of the estimated peak q
+  double cycle_unload_fraction = 0.5;   // unload each loop down to this fraction of its q
+  double consolidation_tolerance = 0.005;  // relative sigma_3 error
+  double consolidation_ufr = 0.01;         // unbalanced-force ratio to accept consolidation
+  double servo_gain = 0.5;                 // a
+  double stop_margin_strain = 0.01;        // shear this far past the peak when stopping early
+  double stop_drop_fraction = 0.02;        // and until q fell this much below it
+  long sample_every = 200;                 // steps between measurements
+};
+
+struct Numerics {
+  double local_damping = 0.7;
+  double timestep_safety = 0.8;
+  long seed = 1;
+  int threads = 0;  // 0: all available
+};
+
+struct Scene {
+  std::string name;
+  std::string source_yaml;  // the document after overrides, verbatim, for provenance
+  Materials materials;
+  SpecimenSpec specimen;
+  Protocol protocol;
+  Numerics numerics;
+};
+
+// Parses and validates a scene document. All problems are collected and thrown at once as
+// io::ConfigError with their YAML paths. `config_root` locates configs/gradings.
+Scene parse_scene(const YAML::Node& document, const std::string& source_name,
+                  const std::string& config_root);
+
+// Loads a scene file, applying overrides {dotted path -> scalar text} to a copy first.
+Scene load_scene(const std::string& file, const std::map<std::string, std::string>& overrides = {});
+
+// The fidelity levels shipped with demcal, by name (ci, fast, standard, high, full).
+Fidelity fidelity_level(const std::string& name);
+std::vector<std::string> fidelity_names();
+
+// configs/ of the source tree (DEMCAL_CONFIG_DIR env var overrides it).
+std::string default_config_root();
+
+}  // namespace demcal::exp

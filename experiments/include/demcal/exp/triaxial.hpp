@@ -1,0 +1,56 @@
+// The drained CTC triaxial test run by the engine: generate (or reuse) a specimen, install
+// bonds, consolidate isotropically to sigma_3 by servo, shear at constant platen speed with
+// sigma_3 held by the lateral servo, optional unload-reload cycles, stop at a maximum strain
+// or once the peak is found and passed.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "demcal/exp/scene.hpp"
+#include "demcal/exp/triaxial_series.hpp"
+
+namespace demcal::exp {
+
+struct TriaxialRequest {
+  double sigma_3 = 0.8e6;         // Pa
+  bool cycles = false;            // unload-reload loops (for G); off when G is not wanted
+  double peak_estimate = 0.0;     // Pa; 0: estimate from sigma_3 with phi 40 deg
+  bool stop_after_peak = false;   // stop once the peak is found and passed
+  bool progress = false;          // print progress lines to stderr
+};
+
+struct TriaxialSummary {
+  double sigma_3 = 0;       // Pa, target
+  double q_f = 0;           // Pa
+  double eps_1_f = 0;
+  double eps_v_end = 0;
+  double sigma_3_max_error = 0;  // max relative deviation of sigma_3 from target while shearing
+  double max_inertial_number = 0;
+  long balls = 0;
+  long steps = 0;
+  long bonds_installed = 0;
+  long bonds_broken = 0;
+  double porosity = 0;      // of the generated specimen
+  double wall_seconds = 0;
+  bool peak_found = false;
+};
+
+struct TriaxialResult {
+  bool ok = false;
+  std::string failure;  // why the run stopped, when !ok (a DemError message)
+  TriaxialSummary summary;
+  TriaxialSeries series;
+};
+
+// A generated, equilibrated specimen before bonds and consolidation; reusable by every test
+// whose scene differs only in parameters that do not change the packing.
+struct Specimen;
+std::shared_ptr<const Specimen> generate_specimen(const Scene& scene);
+// The key under which a specimen can be reused (grading, fidelity, porosity, mu_gen, seed...).
+std::string specimen_key(const Scene& scene);
+
+TriaxialResult run_triaxial(const Scene& scene, const TriaxialRequest& request,
+                            std::shared_ptr<const Specimen> specimen = nullptr);
+
+}  // namespace demcal::exp
