@@ -1,6 +1,9 @@
 # Laboratory protocols on the engine (triaxial CTC), the macro analysis, studies.
 add_library(demcal_experiments
-  src/placeholder.cpp
+  src/scene.cpp
+  src/specimen.cpp
+  src/triaxial.cpp
+  src/triaxial_output.cpp
   src/analysis/analyze.cpp
   src/analysis/elastic_moduli.cpp
   src/analysis/envelope.cpp
@@ -14,3 +17,7 @@ add_library(demcal_experiments
 )
 target_include_directories(demcal_experiments PUBLIC include)
 target_link_libraries(demcal_experiments PUBLIC demcal_core_dem demcal_io PRIVATE demcal_warnings)
+target_compile_definitions(demcal_experiments PRIVATE DEMCAL_SOURCE_CONFIG_DIR="${CMAKE_SOURCE_DIR}/configs")
+
+add_executable(triaxial apps/triaxial.cpp)
+target_link_libraries(triaxial PRIVATE demcal_experiments demcal_warnings)

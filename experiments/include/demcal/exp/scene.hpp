@@ -4,11 +4,11 @@
 // (e.g. "materials.ball_ball.friction") before parsing, so every scene value is a parameter.
 #pragma once
 
+#include <yaml-cpp/yaml.h>
+
 #include <map>
 #include <string>
 #include <vector>
-
-#include <yaml-cpp/yaml.h>
 
 #include "demcal/dem/contact_law.hpp"
 
@@ -17,21 +17,31 @@ namespace demcal::exp {
 // A grading curve: percent passing by mass against diameter, matrix lumped below a cut size.
 struct Grading {
   std::string name;
-  std::vector<double> diameter;         // m, increasing
-  std::vector<double> percent_passing;  // 0..100, non-decreasing
-  double matrix_cut = 4.75e-3;          // m: finer than this is matrix
+  std::vector<double> diameter;          // m, increasing
+  std::vector<double> percent_passing;   // 0..100, non-decreasing
+  double matrix_cut = 4.75e-3;           // m: finer than this is matrix
   double matrix_ball_diameter = 4.7e-3;  // m, at full scale
 };
 
 // The rules that reduce the full-scale specimen (DESIGN.md §5).
 struct Fidelity {
-  std::string name;                 // ci, fast, standard, high, full
-  double specimen_diameter = 0.305;  // m
-  double specimen_height = 0.61;     // m
+  std::string name;                      // ci, fast, standard, high, full
+  double specimen_diameter = 0.305;      // m
+  double specimen_height = 0.61;         // m
   double matrix_ball_diameter = 4.7e-3;  // m (coarsened matrix at reduced levels)
   double max_ball_diameter = 51.2e-3;    // m (grading truncated above)
   double max_inertial_number = 1e-3;     // loading-rate limit of this level
+  // A truncated grading packs less densely than the full one, so a reduced level keeps the
+  // relative density: its solid fraction is this factor times the scene's (1 - porosity).
+  // Assumed from random-close-packing fractions (about 0.64 for a narrow grading against about
+  // 0.8 for the paper's 11:1 grading); the fidelity study measures what it costs.
+  double solid_fraction_scale = 1.0;
 };
+
+// The PFC porosity a level generates for a scene porosity n: 1 - scale (1 - n).
+inline double level_porosity(const Fidelity& f, double porosity) {
+  return 1.0 - f.solid_fraction_scale * (1.0 - porosity);
+}
 
 struct Materials {
   double density = 2150.0;  // kg/m3
@@ -45,23 +55,27 @@ struct Materials {
 struct SpecimenSpec {
   std::string grading_name;
   Grading grading;
-  double porosity = 0.2;               // PFC: 1 - ball volume / specimen volume
-  double generation_friction = 0.5;    // mu_gen
+  double porosity = 0.2;             // PFC: 1 - ball volume / specimen volume
+  double generation_friction = 0.5;  // mu_gen
   std::string fidelity_name = "ci";
   Fidelity fidelity;
+  // The packing is made with this ball modulus whatever the test's E*, so one specimen
+  // serves every parameter set that keeps grading, porosity, mu_gen and seed.
+  double generation_modulus = 100e6;  // Pa
 };
 
 struct Protocol {
   std::vector<double> confining_pressures;  // Pa
   double max_axial_strain = 0.15;
   std::vector<double> cycle_fractions{0.30, 0.55};  // of the estimated peak q
-  double cycle_unload_fraction = 0.5;   // unload each loop down to this fraction of its q
+  double cycle_unload_fraction = 0.5;      // unload each loop down to this fraction of its q
   double consolidation_tolerance = 0.005;  // relative sigma_3 error
   double consolidation_ufr = 0.01;         // unbalanced-force ratio to accept consolidation
   double servo_gain = 0.5;                 // a
   double stop_margin_strain = 0.01;        // shear this far past the peak when stopping early
   double stop_drop_fraction = 0.02;        // and until q fell this much below it
-  long sample_every = 200;                 // steps between measurements
+  long sample_every = 100;                 // steps between measurements
+  double inertial_number = 0.0;            // loading rate; 0: the fidelity level's limit
 };
 
 struct Numerics {

@@ -13,16 +13,16 @@
 namespace demcal::exp {
 
 struct TriaxialRequest {
-  double sigma_3 = 0.8e6;         // Pa
-  bool cycles = false;            // unload-reload loops (for G); off when G is not wanted
-  double peak_estimate = 0.0;     // Pa; 0: estimate from sigma_3 with phi 40 deg
-  bool stop_after_peak = false;   // stop once the peak is found and passed
-  bool progress = false;          // print progress lines to stderr
+  double sigma_3 = 0.8e6;        // Pa
+  bool cycles = false;           // unload-reload loops (for G); off when G is not wanted
+  double peak_estimate = 0.0;    // Pa; 0: estimate from sigma_3 with phi 40 deg
+  bool stop_after_peak = false;  // stop once the peak is found and passed
+  bool progress = false;         // print progress lines to stderr
 };
 
 struct TriaxialSummary {
-  double sigma_3 = 0;       // Pa, target
-  double q_f = 0;           // Pa
+  double sigma_3 = 0;  // Pa, target
+  double q_f = 0;      // Pa
   double eps_1_f = 0;
   double eps_v_end = 0;
   double sigma_3_max_error = 0;  // max relative deviation of sigma_3 from target while shearing
@@ -31,7 +31,7 @@ struct TriaxialSummary {
   long steps = 0;
   long bonds_installed = 0;
   long bonds_broken = 0;
-  double porosity = 0;      // of the generated specimen
+  double porosity = 0;  // of the generated specimen
   double wall_seconds = 0;
   bool peak_found = false;
 };

@@ -1,0 +1,121 @@
+// `triaxial`: runs the CTC test(s) of a scene and prints the summary table.
+//   triaxial --scene configs/scenes/weng2013_groupB.yaml [--confining 0.8MPa]...
+//            [--fidelity ci] [--seed 1] [--out DIR] [--cycles] [--stop-after-peak] [--quiet]
+// Exit codes: 0 ok, 1 a test failed (unstable run), 2 bad input.
+#include <omp.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstring>
+#include <iostream>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "demcal/exp/specimen.hpp"
+#include "demcal/exp/triaxial_output.hpp"
+#include "demcal/io/config_node.hpp"
+#include "demcal/io/units.hpp"
+
+using namespace demcal;
+
+namespace {
+int usage(const std::string& why) {
+  std::cerr << "triaxial: " << why << "\n"
+            << "usage: triaxial --scene FILE [--confining P]... [--fidelity "
+               "ci|fast|standard|high|full] [--seed N] [--out DIR] [--cycles] "
+               "[--stop-after-peak] [--quiet]\n";
+  return 2;
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::cout << io::version_line("triaxial") << std::endl;
+  std::string scene_file, out_dir, fidelity;
+  std::vector<double> pressures;
+  long seed = -1;
+  bool cycles = false, stop_after_peak = false, quiet = false;
+  for (int k = 1; k < argc; ++k) {
+    const std::string a = argv[k];
+    auto value = [&](const char* name) -> std::string {
+      if (k + 1 >= argc) throw std::runtime_error(std::string(name) + " needs a value");
+      return argv[++k];
+    };
+    try {
+      if (a == "--scene")
+        scene_file = value("--scene");
+      else if (a == "--out")
+        out_dir = value("--out");
+      else if (a == "--fidelity")
+        fidelity = value("--fidelity");
+      else if (a == "--seed")
+        seed = std::stol(value("--seed"));
+      else if (a == "--cycles")
+        cycles = true;
+      else if (a == "--stop-after-peak")
+        stop_after_peak = true;
+      else if (a == "--quiet")
+        quiet = true;
+      else if (a == "--confining") {
+        const std::string v = value("--confining");
+        std::string why;
+        auto p = io::parse_quantity(v, io::Dim::Pressure, &why);
+        if (!p || *p <= 0) return usage("--confining: " + (p ? "must be > 0, got " + v : why));
+        pressures.push_back(*p);
+      } else {
+        return usage("unknown argument " + a);
+      }
+    } catch (const std::exception& e) {
+      return usage(e.what());
+    }
+  }
+  if (scene_file.empty()) return usage("--scene is required");
+  exp::Scene scene;
+  try {
+    std::map<std::string, std::string> overrides;
+    if (!fidelity.empty()) overrides["specimen.fidelity"] = fidelity;
+    if (seed >= 0) overrides["numerics.seed"] = std::to_string(seed);
+    scene = exp::load_scene(scene_file, overrides);
+  } catch (const std::exception& e) {
+    std::cerr << "triaxial: " << e.what() << "\n";
+    return 2;
+  }
+  if (pressures.empty()) pressures = scene.protocol.confining_pressures;
+  std::printf("scene %s, fidelity %s, seed %ld, %zu test(s)\n", scene.name.c_str(),
+              scene.specimen.fidelity.name.c_str(), scene.numerics.seed, pressures.size());
+  std::shared_ptr<const exp::Specimen> spec;
+  try {
+    spec = exp::generate_specimen(scene);
+  } catch (const std::exception& e) {
+    std::cerr << "triaxial: specimen generation failed: " << e.what() << "\n";
+    return 1;
+  }
+  for (const std::string& w : spec->warnings) std::cerr << "warning: " << w << "\n";
+  std::printf("specimen: %zu balls, porosity %.4f, d50 %.1f mm, %ld generation steps\n",
+              spec->pos.size(), spec->porosity, 1e3 * spec->d50, spec->steps);
+  std::vector<exp::TriaxialResult> results(pressures.size());
+  const bool parallel = pressures.size() > 1;
+#pragma omp parallel for schedule(dynamic) if (parallel)
+  for (std::size_t k = 0; k < pressures.size(); ++k) {
+    exp::TriaxialRequest req;
+    req.sigma_3 = pressures[k];
+    req.cycles = cycles;
+    req.stop_after_peak = stop_after_peak;
+    req.progress = !quiet && !parallel && isatty(2);
+    results[k] = exp::run_triaxial(scene, req, spec);
+  }
+  std::cout << exp::summary_table(results);
+  if (!out_dir.empty()) {
+    try {
+      exp::write_triaxial_results(out_dir, scene, results,
+                                  io::make_provenance("triaxial", argc, argv));
+      std::cout << "wrote " << out_dir << "/results.h5\n";
+    } catch (const std::exception& e) {
+      std::cerr << "triaxial: cannot write results: " << e.what() << "\n";
+      return 2;
+    }
+  }
+  for (const auto& r : results)
+    if (!r.ok) return 1;
+  return 0;
+}

@@ -1,0 +1,37 @@
+// Specimen generation for the triaxial test: ball sizes sampled from a grading at a fidelity
+// level, placed at random inside the cylinder at reduced radii, then grown (radius
+// expansion) to the target PFC porosity with the generation friction mu_gen, and
+// equilibrated between fixed walls.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "demcal/dem/vec3.hpp"
+#include "demcal/exp/scene.hpp"
+
+namespace demcal::exp {
+
+struct Specimen {
+  std::vector<dem::Vec3> pos;
+  std::vector<double> radius;
+  double cylinder_radius = 0.0;     // m; axis through the origin
+  double height = 0.0;              // m; bottom platen at z = 0, top at z = height
+  double porosity = 0.0;            // 1 - ball volume / cylinder volume (PFC's, overlaps kept)
+  double mean_overlap_ratio = 0.0;  // mean overlap / smaller radius over touching pairs
+  double d50 = 0.0;                 // m, mass-median diameter
+  long steps = 0;                   // DEM steps the generation took
+  std::vector<std::string> warnings;
+};
+
+// Diameters for a cylinder of the level's size at the given porosity (seeded; the same
+// arguments give the same list). Matrix balls take the level's matrix diameter; gravel is
+// log-uniform by mass inside each sieve interval, capped at the level's maximum size.
+std::vector<double> sample_diameters(const Grading& grading, const Fidelity& level, double porosity,
+                                     std::uint64_t seed);
+
+// Expected ball count of the same (no sampling), for tables and tests.
+double expected_ball_count(const Grading& grading, const Fidelity& level, double porosity);
+
+}  // namespace demcal::exp

@@ -1,0 +1,25 @@
+// Writing and printing triaxial results: results.h5 (series, summaries, provenance), one CSV
+// per test, and the summary table the `triaxial` program prints.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "demcal/exp/triaxial.hpp"
+#include "demcal/io/provenance.hpp"
+
+namespace demcal::exp {
+
+// Group name of a test in results.h5: "/tests/s3_0800kPa".
+std::string test_group(double sigma_3);
+
+// Writes DIR/results.h5 and DIR/<group>.csv atomically (temp name, then rename).
+void write_triaxial_results(const std::string& dir, const Scene& scene,
+                            const std::vector<TriaxialResult>& results,
+                            const io::Provenance& provenance);
+
+// The summary table (sigma_3, q_f, eps_1 at peak, eps_v at end, G where cycles ran, wall
+// time, balls, steps) as text.
+std::string summary_table(const std::vector<TriaxialResult>& results);
+
+}  // namespace demcal::exp

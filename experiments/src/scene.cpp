@@ -1,0 +1,218 @@
+// Scene parsing: YAML document -> validated Scene, every problem reported with its path, and
+// the fidelity levels that reduce the paper's full-scale specimen.
+#include "demcal/exp/scene.hpp"
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <numbers>
+
+#include "demcal/io/config_node.hpp"
+#include "demcal/io/units.hpp"
+#include "demcal/io/yaml_path.hpp"
+
+namespace demcal::exp {
+
+using io::Dim;
+using io::Range;
+
+namespace {
+
+// The levels. Each keeps the specimen's 1:2 shape and the grading shape; reductions are a
+// smaller specimen, coarser matrix balls (finer gravel is lumped into them too) and a
+// grading truncated at about D/5 (particles above it are counted at the cap size).
+// Expected ball counts at porosity 0.2 with the Toukoshan grading are in the comments;
+// tests/experiments checks them against generated specimens.
+const std::vector<Fidelity>& levels() {
+  static const std::vector<Fidelity> table = {
+      // name, D, H, matrix d, max d, inertial-number limit, solid-fraction scale
+      {"ci", 0.08, 0.16, 10e-3, 16e-3, 2.5e-3, 0.80},     // ~ 500 balls
+      {"fast", 0.12, 0.24, 10e-3, 24e-3, 3e-3, 0.82},     // ~ 1,700 balls
+      {"standard", 0.20, 0.40, 8e-3, 33e-3, 1e-3, 0.88},  // ~ 13,000 balls
+      {"high", 0.305, 0.61, 7e-3, 51.2e-3, 1e-3, 0.95},   // ~ 68,000 balls
+      {"full", 0.305, 0.61, 4.7e-3, 51.2e-3, 1e-3, 1.0},  // ~ 197,000 balls (paper: 194,232)
+  };
+  return table;
+}
+
+dem::LinearLaw parse_linear(const io::ConfigNode& n) {
+  dem::LinearLaw law;
+  if (n.has("kn")) {
+    law.direct_stiffness = true;
+    law.kn_direct = n.quantity("kn", Dim::Stiffness, Range::positive());
+    law.ks_direct = n.quantity("ks", Dim::Stiffness, Range::non_negative());
+  } else {
+    law.effective_modulus = n.quantity("effective_modulus", Dim::Pressure, Range::positive());
+    law.kappa = n.number_or("kappa", 1.0, Range::positive());
+  }
+  law.friction = n.number("friction", Range::non_negative());
+  law.beta_n = n.number_or("normal_damping", 0.0, Range::closed(0.0, 0.999));
+  law.beta_s = n.number_or("shear_damping", 0.0, Range::closed(0.0, 0.999));
+  return law;
+}
+
+Grading parse_grading(const io::ConfigNode& g) {
+  Grading out;
+  out.name = g.string("name");
+  out.matrix_cut = g.quantity("matrix_cut", Dim::Length, Range::positive());
+  out.matrix_ball_diameter = g.quantity("matrix_ball_diameter", Dim::Length, Range::positive());
+  for (const io::ConfigNode& p : g.list("curve")) {
+    out.diameter.push_back(p.quantity("diameter", Dim::Length, Range::positive()));
+    out.percent_passing.push_back(p.number("passing", Range::closed(0.0, 100.0)));
+  }
+  for (std::size_t k = 1; k < out.diameter.size(); ++k) {
+    if (!(out.diameter[k] > out.diameter[k - 1]))
+      g.diagnostics().error(g.path_of("curve") + "[" + std::to_string(k) + "].diameter",
+                            "diameters must increase along the curve");
+    if (out.percent_passing[k] < out.percent_passing[k - 1])
+      g.diagnostics().error(g.path_of("curve") + "[" + std::to_string(k) + "].passing",
+                            "percent passing must not decrease along the curve");
+  }
+  if (!out.percent_passing.empty() && out.percent_passing.back() != 100.0)
+    g.diagnostics().error(g.path_of("curve"), "the last point must pass 100 %");
+  if (!out.diameter.empty() && std::abs(out.diameter.front() - out.matrix_cut) > 1e-9)
+    g.diagnostics().error(g.path_of("curve"), "the curve must start at the matrix cut size (" +
+                                                  io::format_quantity(out.matrix_cut, Dim::Length) +
+                                                  ")");
+  return out;
+}
+
+}  // namespace
+
+std::vector<std::string> fidelity_names() {
+  std::vector<std::string> names;
+  for (const Fidelity& f : levels()) names.push_back(f.name);
+  return names;
+}
+
+Fidelity fidelity_level(const std::string& name) {
+  for (const Fidelity& f : levels())
+    if (f.name == name) return f;
+  std::string known;
+  for (const Fidelity& f : levels()) known += (known.empty() ? "" : ", ") + f.name;
+  throw io::ConfigError("unknown fidelity \"" + name + "\" (known: " + known + ")");
+}
+
+std::string default_config_root() {
+  if (const char* env = std::getenv("DEMCAL_CONFIG_DIR")) return env;
+#ifdef DEMCAL_SOURCE_CONFIG_DIR
+  return DEMCAL_SOURCE_CONFIG_DIR;
+#else
+  return "configs";
+#endif
+}
+
+Scene parse_scene(const YAML::Node& document, const std::string& source_name,
+                  const std::string& config_root) {
+  io::Diagnostics diag;
+  io::ConfigNode root(document, diag, source_name);
+  Scene s;
+  s.name = root.string("name");
+  {
+    YAML::Emitter out;
+    out << document;
+    s.source_yaml = out.c_str();
+  }
+
+  const io::ConfigNode m = root.child("materials");
+  s.materials.density = m.quantity("density", Dim::Density, Range::positive());
+  const io::ConfigNode bb = m.child("ball_ball");
+  const std::string model = bb.choice("model", {"linear", "linear_pbond"});
+  s.materials.ball_ball = parse_linear(bb);
+  s.materials.bonded = model == "linear_pbond";
+  if (s.materials.bonded) {
+    const io::ConfigNode b = bb.child("bond");
+    s.materials.bond.effective_modulus =
+        b.quantity("effective_modulus", Dim::Pressure, Range::positive());
+    s.materials.bond.kappa = b.number_or("kappa", 1.0, Range::positive());
+    s.materials.bond.tensile_strength =
+        b.quantity("tensile_strength", Dim::Pressure, Range::positive());
+    s.materials.bond.cohesion = b.quantity("cohesion", Dim::Pressure, Range::positive());
+    s.materials.bond.friction_angle = b.quantity_or("friction_angle", Dim::Angle, 0.0,
+                                                    Range{0.0, std::numbers::pi / 2, false, true});
+    s.materials.bond.radius_multiplier =
+        b.number_or("radius_multiplier", 1.0, Range{0.0, 1.0, true, false});
+    s.materials.bond_gap = b.quantity("gap", Dim::Length, Range::non_negative());
+  } else if (bb.has("bond")) {
+    bb.diagnostics().error(bb.path_of("bond"), "a bond needs model: linear_pbond");
+  }
+  s.materials.ball_facet = parse_linear(m.child("ball_facet"));
+
+  const io::ConfigNode sp = root.child("specimen");
+  s.specimen.grading_name = sp.string("grading");
+  s.specimen.porosity = sp.number("porosity", Range{0.05, 0.6, false, false});
+  s.specimen.generation_friction = sp.number_or("generation_friction", 0.5, Range::closed(0, 2));
+  s.specimen.fidelity_name = sp.choice_or("fidelity", fidelity_names(), "ci");
+  s.specimen.generation_modulus =
+      sp.quantity_or("generation_modulus", Dim::Pressure, 100e6, Range::positive());
+
+  const io::ConfigNode pr = root.child("protocol");
+  s.protocol.confining_pressures =
+      pr.quantity_list("confining_pressures", Dim::Pressure, Range::positive());
+  if (s.protocol.confining_pressures.empty())
+    pr.diagnostics().error(pr.path_of("confining_pressures"), "at least one pressure is needed");
+  s.protocol.max_axial_strain =
+      pr.number_or("max_axial_strain", 0.15, Range{0.0, 0.5, true, false});
+  if (pr.has("cycle_fractions"))
+    s.protocol.cycle_fractions = pr.number_list("cycle_fractions", Range{0.0, 1.0, true, true});
+  s.protocol.cycle_unload_fraction =
+      pr.number_or("cycle_unload_fraction", 0.5, Range{0.0, 1.0, false, true});
+  s.protocol.consolidation_tolerance =
+      pr.number_or("consolidation_tolerance", 0.005, Range{0.0, 0.1, true, false});
+  s.protocol.consolidation_ufr =
+      pr.number_or("consolidation_ufr", 0.01, Range{0.0, 1.0, true, false});
+  s.protocol.servo_gain = pr.number_or("servo_gain", 0.5, Range{0.0, 1.0, true, false});
+  s.protocol.stop_margin_strain = pr.number_or("stop_margin_strain", 0.01, Range::non_negative());
+  s.protocol.stop_drop_fraction = pr.number_or("stop_drop_fraction", 0.02, Range::non_negative());
+  s.protocol.sample_every = pr.integer_or("sample_every", 100, Range::closed(1, 1e6));
+  if (pr.has("inertial_number"))
+    s.protocol.inertial_number = pr.number("inertial_number", Range{0.0, 1.0, true, false});
+
+  if (auto nu = root.optional_child("numerics")) {
+    s.numerics.local_damping = nu->number_or("local_damping", 0.7, Range::closed(0.0, 0.99));
+    s.numerics.timestep_safety =
+        nu->number_or("timestep_safety", 0.8, Range{0.0, 1.0, true, false});
+    s.numerics.seed = nu->integer_or("seed", 1, Range::non_negative());
+    s.numerics.threads = static_cast<int>(nu->integer_or("threads", 0, Range::closed(0, 1024)));
+  }
+  root.finish();
+
+  // The grading file is its own document with its own paths.
+  if (!s.specimen.grading_name.empty()) {
+    const std::string file = config_root + "/gradings/" + s.specimen.grading_name + ".yaml";
+    if (!std::filesystem::exists(file)) {
+      diag.error("specimen.grading",
+                 "no grading \"" + s.specimen.grading_name + "\" (looked for " + file + ")");
+    } else {
+      io::Diagnostics gdiag;
+      io::ConfigNode g = io::load_config_file(file, gdiag);
+      s.specimen.grading = parse_grading(g);
+      g.finish();
+      io::throw_if_errors(gdiag, file);
+    }
+  }
+  io::throw_if_errors(diag, source_name);
+  s.specimen.fidelity = fidelity_level(s.specimen.fidelity_name);
+  return s;
+}
+
+Scene load_scene(const std::string& file, const std::map<std::string, std::string>& overrides) {
+  if (!std::filesystem::exists(file)) throw io::ConfigError("scene file not found: " + file);
+  YAML::Node doc;
+  try {
+    doc = YAML::LoadFile(file);
+  } catch (const YAML::Exception& e) {
+    throw io::ConfigError(file + ": YAML syntax error: " + e.what());
+  }
+  YAML::Node copy = YAML::Clone(doc);
+  for (const auto& [path, value] : overrides) io::set_scalar_by_path(copy, path, value);
+  std::string root = default_config_root();
+  // A scene under <root>/scenes/ finds its gradings beside it.
+  const std::filesystem::path p = std::filesystem::absolute(file);
+  if (p.parent_path().filename() == "scenes" &&
+      std::filesystem::exists(p.parent_path().parent_path() / "gradings"))
+    root = p.parent_path().parent_path().string();
+  return parse_scene(copy, file, root);
+}
+
+}  // namespace demcal::exp

@@ -1,0 +1,230 @@
+// Grading sampling and radius-expansion packing of the triaxial specimen.
+#include "demcal/exp/specimen.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <random>
+#include <sstream>
+
+#include "demcal/dem/world.hpp"
+#include "demcal/exp/triaxial.hpp"
+
+namespace demcal::exp {
+
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+double ball_volume(double d) {
+  return kPi / 6.0 * d * d * d;
+}
+
+struct Interval {
+  double d0, d1, mass_fraction;
+};
+
+// Sieve intervals at a level: sizes below the matrix diameter are lumped into it, sizes above
+// the cap are clipped to the cap.
+std::vector<Interval> gravel_intervals(const Grading& g, const Fidelity& level) {
+  std::vector<Interval> out;
+  const double dm = level.matrix_ball_diameter;
+  for (std::size_t k = 1; k < g.diameter.size(); ++k) {
+    const double f = (g.percent_passing[k] - g.percent_passing[k - 1]) / 100.0;
+    const double d0 = std::clamp(g.diameter[k - 1], dm, level.max_ball_diameter);
+    const double d1 = std::clamp(g.diameter[k], dm, level.max_ball_diameter);
+    if (f > 0.0) out.push_back({d0, d1, f});
+  }
+  return out;
+}
+
+double specimen_volume(const Fidelity& level) {
+  const double r = 0.5 * level.specimen_diameter;
+  return kPi * r * r * level.specimen_height;
+}
+
+double matrix_diameter(const Grading& g, const Fidelity& level) {
+  // The full level uses the grading's own matrix ball; reduced levels their coarser one.
+  return std::max(level.matrix_ball_diameter, g.matrix_ball_diameter);
+}
+
+}  // namespace
+
+double expected_ball_count(const Grading& g, const Fidelity& level, double porosity) {
+  const double solid = (1.0 - porosity) * specimen_volume(level);
+  double n = g.percent_passing.front() / 100.0 * solid / ball_volume(matrix_diameter(g, level));
+  for (const Interval& iv : gravel_intervals(g, level)) {
+    // Mass log-uniform in d: mean of 1/v over the interval, by mass.
+    double inv_v;
+    if (iv.d1 > iv.d0)
+      inv_v = (std::pow(iv.d0, -3) - std::pow(iv.d1, -3)) / (3.0 * std::log(iv.d1 / iv.d0)) /
+              (kPi / 6.0);
+    else
+      inv_v = 1.0 / ball_volume(iv.d0);
+    n += iv.mass_fraction * solid * inv_v;
+  }
+  return n;
+}
+
+std::vector<double> sample_diameters(const Grading& g, const Fidelity& level, double porosity,
+                                     std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const double solid = (1.0 - porosity) * specimen_volume(level);
+  std::vector<double> d;
+  const double dm = matrix_diameter(g, level);
+  const long n_matrix = std::lround(g.percent_passing.front() / 100.0 * solid / ball_volume(dm));
+  d.assign(static_cast<std::size_t>(n_matrix), dm);
+  double carried = 0.0;  // volume still owed by earlier intervals (keeps the total exact)
+  for (const Interval& iv : gravel_intervals(g, level)) {
+    double owed = iv.mass_fraction * solid + carried;
+    while (true) {
+      const double x = iv.d1 > iv.d0 ? iv.d0 * std::pow(iv.d1 / iv.d0, u(rng)) : iv.d0;
+      const double v = ball_volume(x);
+      if (v > owed) {
+        // Take the last ball only if that lands closer to the owed volume.
+        if (v - owed < owed) {
+          d.push_back(x);
+          owed -= v;
+        }
+        break;
+      }
+      d.push_back(x);
+      owed -= v;
+    }
+    carried = owed;
+  }
+  return d;
+}
+
+std::string specimen_key(const Scene& s) {
+  std::ostringstream k;
+  k.precision(17);
+  k << s.specimen.grading.name << "|" << s.specimen.fidelity.name << "|" << s.specimen.porosity
+    << "|" << s.specimen.generation_friction << "|" << s.specimen.generation_modulus << "|"
+    << s.materials.density << "|" << s.numerics.seed << "|" << s.numerics.timestep_safety;
+  return k.str();
+}
+
+std::shared_ptr<const Specimen> generate_specimen(const Scene& scene) {
+  const Fidelity& level = scene.specimen.fidelity;
+  auto spec = std::make_shared<Specimen>();
+  spec->cylinder_radius = 0.5 * level.specimen_diameter;
+  spec->height = level.specimen_height;
+  const std::uint64_t seed = static_cast<std::uint64_t>(scene.numerics.seed);
+  const double porosity = level_porosity(level, scene.specimen.porosity);
+  std::vector<double> diam = sample_diameters(scene.specimen.grading, level, porosity, seed);
+  // Larger balls first: the random placement then spreads them before the matrix fills in.
+  std::sort(diam.begin(), diam.end(), std::greater<>());
+
+  dem::World w;
+  w.stage = "generation";
+  w.settings.local_damping = 0.7;
+  w.settings.dt_safety = scene.numerics.timestep_safety;
+  w.settings.max_overlap_fraction = 1e9;  // the growth starts from random overlaps
+  w.settings.rotation = true;
+  w.ball_law.effective_modulus = scene.specimen.generation_modulus;
+  w.ball_law.kappa = 1.0;
+  w.ball_law.friction = scene.specimen.generation_friction;
+  dem::LinearLaw wall_law;
+  wall_law.effective_modulus = scene.specimen.generation_modulus;
+  wall_law.friction = 0.0;
+  const double R = spec->cylinder_radius, H = spec->height;
+  dem::PlaneWall bottom, top;
+  bottom.point = {0, 0, 0};
+  bottom.normal = {0, 0, 1};
+  top.point = {0, 0, H};
+  top.normal = {0, 0, -1};
+  bottom.law = top.law = wall_law;
+  w.planes = {bottom, top};
+  dem::CylinderWall cyl;
+  cyl.radius = R;
+  cyl.height_plane_a = 0;
+  cyl.height_plane_b = 1;
+  cyl.law = wall_law;
+  w.cylinder = cyl;
+
+  // Random placement at a fraction s0 of the final radii (solid fraction ~ 0.1).
+  std::mt19937_64 rng(seed ^ 0x9E3779B97F4A7C15ull);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const double s0 = std::cbrt(0.1 / (1.0 - porosity));
+  w.bodies.reserve(diam.size());
+  for (double d : diam) {
+    const double r = 0.5 * d;
+    const double rr = s0 * r;
+    const double reach = std::max(R - rr, 0.0);
+    double x, y;
+    do {
+      x = (2 * u(rng) - 1) * reach;
+      y = (2 * u(rng) - 1) * reach;
+    } while (x * x + y * y > reach * reach);
+    const double z = rr + (H - 2 * rr) * u(rng);
+    w.bodies.add_sphere({x, y, z}, rr, scene.materials.density);
+  }
+  // Radius expansion in stages, cycling between them.
+  const int stages = 20;
+  const long cycle_steps = 400;
+  for (int k = 1; k <= stages; ++k) {
+    const double s = s0 + (1.0 - s0) * static_cast<double>(k) / stages;
+    for (std::size_t b = 0; b < diam.size(); ++b) w.bodies.set_radius(b, 0.5 * diam[b] * s);
+    w.invalidate();
+    w.step(cycle_steps);
+  }
+  // Equilibrate: until the unbalanced-force ratio is small (or a step cap).
+  long settle = 0;
+  while (settle < 40000) {
+    w.step(500);
+    settle += 500;
+    if (w.unbalanced_force_ratio() < 0.01) break;
+  }
+  spec->steps = w.step_count();
+  spec->pos = w.bodies.pos;
+  spec->radius = w.bodies.radius;
+  double v_balls = 0.0;
+  for (double r : spec->radius) v_balls += 4.0 / 3.0 * kPi * r * r * r;
+  spec->porosity = 1.0 - v_balls / (kPi * R * R * H);
+  // d50 by mass.
+  {
+    std::vector<double> sorted(diam.begin(), diam.end());
+    std::sort(sorted.begin(), sorted.end());
+    double total = 0.0, acc = 0.0;
+    for (double d : sorted) total += d * d * d;
+    for (double d : sorted) {
+      acc += d * d * d;
+      if (acc >= 0.5 * total) {
+        spec->d50 = d;
+        break;
+      }
+    }
+  }
+  // Overlap check: the porosity may be below what this grading packs to without overlaps.
+  double sum_ratio = 0.0;
+  long touching = 0;
+  const dem::BallContacts& c = w.contacts();
+  for (std::size_t k = 0; k < c.size(); ++k) {
+    const double ri = w.bodies.radius[c.i[k]], rj = w.bodies.radius[c.j[k]];
+    const double ov = ri + rj - dem::norm(w.bodies.pos[c.j[k]] - w.bodies.pos[c.i[k]]);
+    if (ov > 0) {
+      sum_ratio += ov / std::min(ri, rj);
+      ++touching;
+    }
+  }
+  spec->mean_overlap_ratio = touching ? sum_ratio / static_cast<double>(touching) : 0.0;
+  if (spec->mean_overlap_ratio > 0.1) {
+    std::ostringstream m;
+    m << "specimen.porosity " << scene.specimen.porosity << " (" << porosity
+      << " at this level) cannot be reached with the " << scene.specimen.grading.name
+      << " grading at fidelity " << level.name << ": the packing needs a mean overlap of "
+      << 100 * spec->mean_overlap_ratio
+      << " % of the radius (refused above 10 %); raise the porosity";
+    throw dem::DemError(dem::DemError::Kind::Setup, m.str());
+  }
+  if (spec->mean_overlap_ratio > 0.02) {
+    std::ostringstream m;
+    m << "porosity " << scene.specimen.porosity << " is reached only with large overlaps (mean "
+      << 100 * spec->mean_overlap_ratio << " % of the radius) at fidelity " << level.name;
+    spec->warnings.push_back(m.str());
+  }
+  return spec;
+}
+
+}  // namespace demcal::exp

@@ -1,0 +1,241 @@
+// The CTC protocol on the engine: equilibrate the specimen with the test's contact laws,
+// install bonds, consolidate isotropically by servo, then shear at constant platen speed with
+// the lateral servo holding sigma_3, with optional unload-reload loops and an early stop.
+#include "demcal/exp/triaxial.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <sstream>
+
+#include "demcal/dem/world.hpp"
+#include "demcal/exp/analysis/failure_point.hpp"
+#include "demcal/exp/specimen.hpp"
+
+namespace demcal::exp {
+
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+// Walls: plane 0 bottom platen (normal +z), plane 1 top platen (normal -z), the cylinder.
+dem::World build_world(const Scene& scene, const Specimen& spec) {
+  dem::World w;
+  w.settings.local_damping = scene.numerics.local_damping;
+  w.settings.dt_safety = scene.numerics.timestep_safety;
+  w.ball_law = scene.materials.ball_ball;
+  dem::PlaneWall bottom, top;
+  bottom.point = {0, 0, 0};
+  bottom.normal = {0, 0, 1};
+  top.point = {0, 0, spec.height};
+  top.normal = {0, 0, -1};
+  bottom.law = top.law = scene.materials.ball_facet;
+  w.planes = {bottom, top};
+  dem::CylinderWall cyl;
+  cyl.radius = spec.cylinder_radius;
+  cyl.height_plane_a = 0;
+  cyl.height_plane_b = 1;
+  cyl.law = scene.materials.ball_facet;
+  w.cylinder = cyl;
+  w.bodies.reserve(spec.pos.size());
+  for (std::size_t b = 0; b < spec.pos.size(); ++b)
+    w.bodies.add_sphere(spec.pos[b], spec.radius[b], scene.materials.density);
+  return w;
+}
+
+double platen_gap(const dem::World& w) {
+  return w.planes[1].point.z - w.planes[0].point.z;
+}
+double axial_stress(const dem::World& w) {
+  return 0.5 * (w.planes[0].stress + w.planes[1].stress);
+}
+
+void set_servo(dem::Servo& s, bool on, double target, double gain, double vmax) {
+  s.enabled = on;
+  s.target_stress = target;
+  s.gain_factor = gain;
+  s.max_speed = vmax;
+}
+
+}  // namespace
+
+TriaxialResult run_triaxial(const Scene& scene, const TriaxialRequest& req,
+                            std::shared_ptr<const Specimen> specimen) {
+  const auto t0 = std::chrono::steady_clock::now();
+  TriaxialResult res;
+  res.summary.sigma_3 = req.sigma_3;
+  const Protocol& pr = scene.protocol;
+  try {
+    if (!specimen) specimen = generate_specimen(scene);
+    const Specimen& spec = *specimen;
+    dem::World w = build_world(scene, spec);
+    res.summary.balls = static_cast<long>(spec.pos.size());
+    res.summary.porosity = spec.porosity;
+    const double sigma_3 = req.sigma_3;
+    const double rho = scene.materials.density;
+    // Loading rate from the inertial number I = eps_dot d50 sqrt(rho / p) at p = sigma_3.
+    const double inertial =
+        pr.inertial_number > 0 ? pr.inertial_number : scene.specimen.fidelity.max_inertial_number;
+    const double eps_dot = inertial * std::sqrt(sigma_3 / rho) / spec.d50;
+    // Servo speed cap: fast enough to follow the specimen, small against the ball size.
+    const double vmax = std::max(0.05, 20.0 * eps_dot * spec.height);
+
+    auto progress = [&](const char* stage, double eps, double q) {
+      if (!req.progress) return;
+      const double el =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      std::fprintf(stderr, "\r  sigma_3 %.2f MPa  %-13s eps_1 %5.2f %%  q %7.3f MPa  %6.1f s",
+                   sigma_3 / 1e6, stage, 100 * eps, q / 1e6, el);
+      std::fflush(stderr);
+    };
+
+    // Equilibrate with the test's laws (the specimen was made with the generation modulus).
+    w.stage = "equilibrate";
+    for (int k = 0; k < 40; ++k) {
+      w.step(250);
+      if (w.unbalanced_force_ratio() < pr.consolidation_ufr) break;
+    }
+    // Bonds.
+    if (scene.materials.bonded) {
+      w.stage = "install bonds";
+      w.bond_law = scene.materials.bond;
+      res.summary.bonds_installed = w.install_bonds(scene.materials.bond_gap);
+    }
+    // Isotropic consolidation: all three walls under servo.
+    w.stage = "consolidation";
+    set_servo(w.planes[0].servo, true, sigma_3, pr.servo_gain, vmax);
+    set_servo(w.planes[1].servo, true, sigma_3, pr.servo_gain, vmax);
+    set_servo(w.cylinder->servo, true, sigma_3, pr.servo_gain, vmax);
+    const long max_consolidation = 400000;
+    long held = 0;
+    bool converged = false;
+    while (w.step_count() < max_consolidation) {
+      w.step(pr.sample_every);
+      const double e0 = std::abs(w.planes[0].stress / sigma_3 - 1);
+      const double e1 = std::abs(w.planes[1].stress / sigma_3 - 1);
+      const double e2 = std::abs(w.cylinder->stress / sigma_3 - 1);
+      const bool ok = std::max({e0, e1, e2}) < pr.consolidation_tolerance &&
+                      w.unbalanced_force_ratio() < pr.consolidation_ufr;
+      held = ok ? held + 1 : 0;
+      progress("consolidation", 0.0, axial_stress(w) - w.cylinder->stress);
+      if (held >= 3) {
+        converged = true;
+        break;
+      }
+    }
+    if (!converged) {
+      std::ostringstream m;
+      m << "consolidation to " << sigma_3 / 1e6 << " MPa did not converge in " << max_consolidation
+        << " steps (axial " << axial_stress(w) / 1e6 << " MPa, radial " << w.cylinder->stress / 1e6
+        << " MPa); raise protocol.servo_gain or protocol.consolidation_tolerance";
+      throw dem::DemError(dem::DemError::Kind::Servo, m.str());
+    }
+
+    // Shearing: platens at constant speed, lateral servo holds sigma_3.
+    w.stage = "shearing";
+    const double h0 = platen_gap(w);
+    const double r0 = w.cylinder->radius;
+    const double v_platen = 0.5 * eps_dot * h0;
+    w.planes[0].servo.enabled = w.planes[1].servo.enabled = false;
+    auto set_platens = [&](double sign) {
+      w.planes[0].speed = sign * v_platen;
+      w.planes[1].speed = sign * v_platen;
+    };
+    set_platens(1.0);
+    const double q_peak_est =
+        req.peak_estimate > 0
+            ? req.peak_estimate
+            : sigma_3 * ((1 + std::sin(40 * kPi / 180)) / (1 - std::sin(40 * kPi / 180)) - 1);
+    std::vector<double> cycle_q;
+    if (req.cycles)
+      for (double f : pr.cycle_fractions) cycle_q.push_back(f * q_peak_est);
+    std::size_t next_cycle = 0;
+    enum class Phase { Loading, Unloading, Reloading } phase = Phase::Loading;
+    LoopIndices loop;
+    double loop_top_q = 0, loop_top_eps = 0;
+    TriaxialSeries& s = res.series;
+    s.sigma_3_target = sigma_3;
+    const double t_shear0 = w.time();
+    const long shear_step0 = w.step_count();
+    double max_i = 0.0, max_s3_err = 0.0;
+    const long max_shear_steps = 20000000;
+    // About 600 samples over the strain range (at most every protocol.sample_every steps), so
+    // the unload-reload loops and the peak are resolved however fast the level shears.
+    const double expected_steps = pr.max_axial_strain / (eps_dot * w.dt());
+    const long every = std::clamp(static_cast<long>(expected_steps / 600.0), 1L, pr.sample_every);
+    while (w.step_count() - shear_step0 < max_shear_steps) {
+      w.step(every);
+      const double h = platen_gap(w), r = w.cylinder->radius;
+      const double eps_1 = -(h - h0) / h0;
+      const double eps_r = -(r - r0) / r0;
+      const double s1 = axial_stress(w), s3 = w.cylinder->stress;
+      const double q = s1 - s3;
+      s.time.push_back(w.time() - t_shear0);
+      s.eps_1.push_back(eps_1);
+      s.eps_r.push_back(eps_r);
+      s.eps_v.push_back(eps_1 + 2 * eps_r);
+      s.sigma_1.push_back(s1);
+      s.sigma_3.push_back(s3);
+      const std::size_t idx = s.size() - 1;
+      const double p = (s1 + 2 * s3) / 3;
+      if (p > 0) max_i = std::max(max_i, eps_dot * spec.d50 * std::sqrt(rho / p));
+      // The lateral servo needs a few samples to catch the start of shearing.
+      if (eps_1 > 0.002) max_s3_err = std::max(max_s3_err, std::abs(s3 / sigma_3 - 1));
+      progress("shearing", eps_1, q);
+      switch (phase) {
+        case Phase::Loading:
+          if (next_cycle < cycle_q.size() && q >= cycle_q[next_cycle]) {
+            phase = Phase::Unloading;
+            loop.unload_begin = idx;
+            loop_top_q = q;
+            loop_top_eps = eps_1;
+            set_platens(-1.0);
+          }
+          break;
+        case Phase::Unloading:
+          if (q <= pr.cycle_unload_fraction * loop_top_q) {
+            phase = Phase::Reloading;
+            loop.reload_begin = idx;
+            set_platens(1.0);
+          }
+          break;
+        case Phase::Reloading:
+          if (eps_1 >= loop_top_eps) {
+            loop.reload_end = idx;
+            s.loops.push_back(loop);
+            ++next_cycle;
+            phase = Phase::Loading;
+          }
+          break;
+      }
+      if (phase != Phase::Loading) continue;
+      if (eps_1 >= pr.max_axial_strain) break;
+      if (req.stop_after_peak && s.size() % 5 == 0 &&
+          analysis::peak_passed(s, pr.stop_drop_fraction, pr.stop_margin_strain))
+        break;
+    }
+    if (req.progress) std::fprintf(stderr, "\n");
+    const analysis::FailurePoint f = analysis::find_failure(s);
+    res.summary.q_f = f.q_f;
+    res.summary.eps_1_f = f.eps_1_f;
+    res.summary.peak_found = f.peak_found;
+    res.summary.eps_v_end = s.eps_v.empty() ? 0.0 : s.eps_v.back();
+    res.summary.sigma_3_max_error = max_s3_err;
+    res.summary.max_inertial_number = max_i;
+    res.summary.bonds_broken = w.bonds_broken();
+    res.summary.steps = w.step_count();
+    res.ok = true;
+  } catch (const dem::DemError& e) {
+    res.ok = false;
+    res.failure = e.what();
+  }
+  res.summary.wall_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return res;
+}
+
+}  // namespace demcal::exp

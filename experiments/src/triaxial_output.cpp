@@ -1,0 +1,104 @@
+// results.h5 layout: /provenance (attributes + input YAML), /tests/<group>/ with the series
+// (analysis/triaxial_series_io.hpp) and the summary as attributes.
+#include "demcal/exp/triaxial_output.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "demcal/exp/analysis/elastic_moduli.hpp"
+#include "demcal/exp/analysis/stress_strain.hpp"
+#include "demcal/exp/analysis/triaxial_series_io.hpp"
+#include "demcal/io/atomic_file.hpp"
+#include "demcal/io/csv.hpp"
+#include "demcal/io/hdf5_file.hpp"
+
+namespace demcal::exp {
+
+std::string test_group(double sigma_3) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "/tests/s3_%04ldkPa", std::lround(sigma_3 / 1e3));
+  return buf;
+}
+
+namespace {
+double mean_loop_g(const TriaxialResult& r) {
+  if (r.series.loops.empty()) return NAN;
+  double sum = 0;
+  int n = 0;
+  for (const auto& m : analysis::loop_moduli(r.series))
+    if (std::isfinite(m.G)) {
+      sum += m.G;
+      ++n;
+    }
+  return n ? sum / n : NAN;
+}
+}  // namespace
+
+void write_triaxial_results(const std::string& dir, const Scene& scene,
+                            const std::vector<TriaxialResult>& results,
+                            const io::Provenance& provenance) {
+  io::ensure_directory(dir);
+  io::H5Writer h5(dir + "/results.h5");
+  io::Provenance p = provenance;
+  p.input_yaml = scene.source_yaml;
+  p.seed = scene.numerics.seed;
+  write_provenance(h5, "/provenance", p);
+  h5.write_attr("/", "scene", scene.name);
+  h5.write_attr("/", "fidelity", scene.specimen.fidelity.name);
+  for (const TriaxialResult& r : results) {
+    const std::string g = test_group(r.summary.sigma_3);
+    h5.create_group(g);
+    const TriaxialSummary& s = r.summary;
+    h5.write_attr(g, "ok", static_cast<long long>(r.ok));
+    h5.write_attr(g, "failure", r.failure);
+    h5.write_attr(g, "sigma_3", s.sigma_3);
+    h5.write_attr(g, "q_f", s.q_f);
+    h5.write_attr(g, "eps_1_f", s.eps_1_f);
+    h5.write_attr(g, "eps_v_end", s.eps_v_end);
+    h5.write_attr(g, "sigma_3_max_error", s.sigma_3_max_error);
+    h5.write_attr(g, "max_inertial_number", s.max_inertial_number);
+    h5.write_attr(g, "balls", static_cast<long long>(s.balls));
+    h5.write_attr(g, "steps", static_cast<long long>(s.steps));
+    h5.write_attr(g, "bonds_installed", static_cast<long long>(s.bonds_installed));
+    h5.write_attr(g, "bonds_broken", static_cast<long long>(s.bonds_broken));
+    h5.write_attr(g, "porosity", s.porosity);
+    h5.write_attr(g, "wall_seconds", s.wall_seconds);
+    if (r.ok) {
+      analysis::write_series(h5, g, r.series);
+      const auto q = analysis::deviator_stress(r.series);
+      const std::vector<std::string> header = {"time_s",     "eps_1",      "eps_r", "eps_v",
+                                               "sigma_1_Pa", "sigma_3_Pa", "q_Pa"};
+      io::write_text_atomic(
+          dir + "/" + g.substr(7) + ".csv",
+          "# demcal triaxial " + scene.name + ", sigma_3 " + std::to_string(s.sigma_3) +
+              " Pa; compression positive, engineering strain from the "
+              "consolidated state\n" +
+              io::to_csv(header, {r.series.time, r.series.eps_1, r.series.eps_r, r.series.eps_v,
+                                  r.series.sigma_1, r.series.sigma_3, q}));
+    }
+  }
+  h5.commit();
+}
+
+std::string summary_table(const std::vector<TriaxialResult>& results) {
+  std::ostringstream o;
+  char line[256];
+  std::snprintf(line, sizeof line, "%9s %9s %8s %9s %9s %8s %7s %9s %s\n", "sigma_3", "q_f",
+                "eps_1f", "eps_v_end", "G", "wall", "balls", "steps", "status");
+  o << line;
+  std::snprintf(line, sizeof line, "%9s %9s %8s %9s %9s %8s %7s %9s\n", "MPa", "MPa", "%", "%",
+                "MPa", "s", "", "");
+  o << line;
+  for (const TriaxialResult& r : results) {
+    const TriaxialSummary& s = r.summary;
+    std::snprintf(line, sizeof line, "%9.3f %9.3f %8.2f %9.2f %9.1f %8.1f %7ld %9ld %s\n",
+                  s.sigma_3 / 1e6, s.q_f / 1e6, 100 * s.eps_1_f, 100 * s.eps_v_end,
+                  mean_loop_g(r) / 1e6, s.wall_seconds, s.balls, s.steps,
+                  r.ok ? (s.peak_found ? "ok" : "ok (no peak)") : ("FAILED: " + r.failure).c_str());
+    o << line;
+  }
+  return o.str();
+}
+
+}  // namespace demcal::exp
