@@ -9,3 +9,10 @@ demcal_add_test(NAME test_analysis
     test_analysis_series_io.cpp
     test_analysis_stress_strain.cpp
   LIBS demcal_experiments)
+
+# analyze_cli: the triaxial and analyze programs end to end (tests/experiments/cli/).
+add_test(NAME analyze_cli
+  COMMAND ${CMAKE_COMMAND} -DTRIAXIAL=$<TARGET_FILE:triaxial> -DANALYZE=$<TARGET_FILE:analyze>
+          -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/analyze_cli
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/analyze_cli.cmake)
+set_tests_properties(analyze_cli PROPERTIES LABELS unit TIMEOUT 300)
