@@ -78,7 +78,10 @@ std::vector<double> sample_diameters(const Grading& g, const Fidelity& level, do
   for (const Interval& iv : gravel_intervals(g, level)) {
     double owed = iv.mass_fraction * solid + carried;
     while (true) {
-      const double x = iv.d1 > iv.d0 ? iv.d0 * std::pow(iv.d1 / iv.d0, u(rng)) : iv.d0;
+      // Log-uniform by mass means a number density proportional to d^-3 in ln d: invert its
+      // distribution function (d0^-3 - d^-3) / (d0^-3 - d1^-3).
+      const double a0 = std::pow(iv.d0, -3.0), a1 = std::pow(iv.d1, -3.0);
+      const double x = iv.d1 > iv.d0 ? std::pow(a0 - u(rng) * (a0 - a1), -1.0 / 3.0) : iv.d0;
       const double v = ball_volume(x);
       if (v > owed) {
         // Take the last ball only if that lands closer to the owed volume.

@@ -16,3 +16,7 @@ add_test(NAME analyze_cli
           -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/analyze_cli
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/analyze_cli.cmake)
 set_tests_properties(analyze_cli PROPERTIES LABELS unit TIMEOUT 300)
+demcal_add_test(NAME test_triaxial
+  SOURCES
+    test_triaxial_specimen.cpp
+  LIBS demcal_experiments)
