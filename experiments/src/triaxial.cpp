@@ -181,6 +181,10 @@ TriaxialResult run_triaxial(const Scene& scene, const TriaxialRequest& req,
       s.sigma_1.push_back(s1);
       s.sigma_3.push_back(s3);
       const std::size_t idx = s.size() - 1;
+      // Integral action on the lateral servo: the proportional law needs a standing error to
+      // keep the wall moving as the specimen deforms (2-4 % at ci), so shift its target by a
+      // fraction of each sample's error until the measured sigma_3 meets the real target.
+      w.cylinder->servo.target_stress -= 0.5 * (s3 - sigma_3);
       const double p = (s1 + 2 * s3) / 3;
       if (p > 0) max_i = std::max(max_i, eps_dot * spec.d50 * std::sqrt(rho / p));
       // The lateral servo needs a few samples to catch the start of shearing.
@@ -194,6 +198,7 @@ TriaxialResult run_triaxial(const Scene& scene, const TriaxialRequest& req,
             loop_top_q = q;
             loop_top_eps = eps_1;
             set_platens(-1.0);
+            w.cylinder->servo.target_stress = sigma_3;
           }
           break;
         case Phase::Unloading:
@@ -201,6 +206,7 @@ TriaxialResult run_triaxial(const Scene& scene, const TriaxialRequest& req,
             phase = Phase::Reloading;
             loop.reload_begin = idx;
             set_platens(1.0);
+            w.cylinder->servo.target_stress = sigma_3;
           }
           break;
         case Phase::Reloading:

@@ -18,5 +18,6 @@ add_test(NAME analyze_cli
 set_tests_properties(analyze_cli PROPERTIES LABELS unit TIMEOUT 300)
 demcal_add_test(NAME test_triaxial
   SOURCES
+    test_triaxial_servo.cpp
     test_triaxial_specimen.cpp
   LIBS demcal_experiments)

@@ -1,0 +1,68 @@
+// The servo stages of the CTC protocol. References: the target confining pressure itself;
+// the tolerances (consolidation converged to 0.5 %, sigma_3 held within 1 % while
+// shearing, DESIGN.md §5), checked on the recorded series, not only on the run's own summary.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "test_triaxial_helpers.hpp"
+
+namespace demcal::exp {
+namespace {
+
+// Reference: |sigma_3 / target - 1| < 1 % at every sample after the first 0.2 % axial strain
+// (the lateral servo needs a few samples to catch the start of shearing), at the lowest and
+// the highest pressure of the paper.
+void expect_servo_holds(double sigma_3) {
+  const Scene scene = testing::group_b();
+  const TriaxialResult res = run_triaxial(scene, {.sigma_3 = sigma_3}, testing::cached_specimen(scene));
+  ASSERT_TRUE(res.ok) << res.failure;
+  const TriaxialSeries& s = res.series;
+  ASSERT_GT(s.size(), 100u);
+  EXPECT_GE(s.eps_1.back(), scene.protocol.max_axial_strain);  // sheared through the whole test
+  EXPECT_LT(res.summary.sigma_3_max_error, 0.01);
+  double worst = 0.0;
+  std::size_t checked = 0;
+  for (std::size_t k = 0; k < s.size(); ++k) {
+    if (s.eps_1[k] <= 0.002) continue;
+    const double err = std::abs(s.sigma_3[k] / sigma_3 - 1.0);
+    worst = std::max(worst, err);
+    ++checked;
+    EXPECT_LT(err, 0.01) << "sample " << k << " at eps_1 " << s.eps_1[k] << ": sigma_3 "
+                         << s.sigma_3[k] << " Pa";
+    if (err >= 0.01) break;
+  }
+  EXPECT_GT(checked, 100u);
+  EXPECT_NEAR(worst, res.summary.sigma_3_max_error, 1e-12);  // the summary measures the same
+  std::printf("sigma_3 %.1f MPa: %zu samples, worst sigma_3 error %.3f %%, q_f %.3f MPa, %ld "
+              "steps\n",
+              sigma_3 / 1e6, s.size(), 100 * worst, res.summary.q_f / 1e6, res.summary.steps);
+}
+
+TEST(TriaxialServo, HoldsSigma3WithinOnePercentAt0_2MPa) { expect_servo_holds(0.2e6); }
+TEST(TriaxialServo, HoldsSigma3WithinOnePercentAt1_6MPa) { expect_servo_holds(1.6e6); }
+
+// Reference: the target sigma_3 at the end of isotropic consolidation, within 0.5 %. The
+// series starts after the first sampling interval of shearing, so its first sample is the
+// closest record of the consolidated state (at eps_1 of about 1.5e-5 here): sigma_3 there
+// within 0.5 %, and sigma_1 too, since the consolidation is isotropic.
+TEST(TriaxialServo, ConsolidationReachesSigma3WithinHalfAPercent) {
+  const Scene scene = testing::group_b({{"protocol.max_axial_strain", "0.003"}});
+  const double target = 0.8e6;
+  const TriaxialResult res = run_triaxial(scene, {.sigma_3 = target}, testing::cached_specimen(scene));
+  ASSERT_TRUE(res.ok) << res.failure;
+  const TriaxialSeries& s = res.series;
+  ASSERT_GE(s.size(), 3u);
+  EXPECT_LT(s.eps_1[0], 1e-4);  // still the consolidated state, to the stiffness x 1e-4
+  std::printf("first samples: eps_1 %.3g %.3g %.3g, sigma_1/target %.5f %.5f %.5f, "
+              "sigma_3/target %.5f %.5f %.5f\n",
+              s.eps_1[0], s.eps_1[1], s.eps_1[2], s.sigma_1[0] / target, s.sigma_1[1] / target,
+              s.sigma_1[2] / target, s.sigma_3[0] / target, s.sigma_3[1] / target,
+              s.sigma_3[2] / target);
+  EXPECT_NEAR(s.sigma_3[0] / target, 1.0, 0.005);
+  EXPECT_NEAR(s.sigma_1[0] / target, 1.0, 0.005);
+}
+
+}  // namespace
+}  // namespace demcal::exp
