@@ -1,0 +1,217 @@
+// calibrate: fits scene parameters to a target (DESIGN.md §8). Reads a calibration config,
+// runs the optimizer strategy on the DEM (or the analytic fake model), logs every evaluation
+// to <out>/log.h5 (resuming from it), and writes summary.yaml and report.md.
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <string>
+
+#include "demcal/cal/calibration.hpp"
+#include "demcal/cal/dem_model.hpp"
+#include "demcal/cal/fake_model.hpp"
+#include "demcal/cal/report.hpp"
+#include "demcal/cal/target.hpp"
+#include "demcal/io/atomic_file.hpp"
+#include "demcal/io/diagnostics.hpp"
+#include "demcal/io/provenance.hpp"
+
+namespace fs = std::filesystem;
+using namespace demcal;
+
+namespace {
+
+struct UsageError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+const char* kUsage =
+    "usage: calibrate --target NAME [--config FILE] [--fidelity ci|fast|standard|high|full]\n"
+    "                 [--seed N] [--out DIR] [--budget N] [--wall-time SECONDS]\n"
+    "                 [--optimizer ceres|bobyqa|sbplx|crs2|direct_l] [--model dem|fake]\n"
+    "                 [--quiet]\n"
+    "  --config defaults to configs/calibrations/<target>.yaml; --out to "
+    "runs/<target>-<fidelity>.\n"
+    "  Rerun the same command with the same --out to resume: finished evaluations are reused.\n";
+
+std::string join_names(const std::vector<std::string>& v) {
+  std::string s;
+  for (const auto& x : v) s += (s.empty() ? "" : ", ") + x;
+  return s;
+}
+
+std::string choose(const std::string& flag, const std::string& value,
+                   const std::vector<std::string>& allowed) {
+  for (const auto& a : allowed)
+    if (a == value) return value;
+  throw UsageError(flag + ": \"" + value + "\" is not allowed (allowed: " + join_names(allowed) +
+                   ")");
+}
+
+long to_long(const std::string& flag, const std::string& value, long min) {
+  try {
+    std::size_t used = 0;
+    const long v = std::stol(value, &used);
+    if (used == value.size() && v >= min) return v;
+  } catch (const std::exception&) {
+  }
+  throw UsageError(flag + ": expected an integer >= " + std::to_string(min) + ", got \"" + value +
+                   "\"");
+}
+
+std::string point_text(const cal::ParameterSpace& space, const cal::Point& x) {
+  std::string s;
+  for (std::size_t i = 0; i < x.size(); ++i)
+    s += (i ? ", " : "") + space[i].name + "=" + io::format_quantity(x[i], space[i].dim);
+  return s;
+}
+
+int run(int argc, char** argv) {
+  std::cout << io::version_line("calibrate") << std::endl;
+  std::map<std::string, std::string> args;
+  bool quiet = false;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--help" || a == "-h") {
+      std::cout << kUsage;
+      return 0;
+    }
+    if (a == "--quiet") {
+      quiet = true;
+      continue;
+    }
+    static const std::vector<std::string> flags{"--target",    "--config", "--fidelity",
+                                                "--seed",      "--out",    "--budget",
+                                                "--optimizer", "--model",  "--wall-time"};
+    if (std::find(flags.begin(), flags.end(), a) == flags.end())
+      throw UsageError("unknown option \"" + a + "\" (allowed: " + join_names(flags) +
+                       ", --quiet, --help)");
+    if (i + 1 >= argc) throw UsageError(a + " needs a value");
+    args[a] = argv[++i];
+  }
+  const std::string root = cal::config_root();
+  if (!args.count("--target") && !args.count("--config"))
+    throw UsageError(
+        "--target is required (known targets: " + join_names(cal::known_targets(root)) + ")");
+
+  std::string config_file = args.count("--config") ? args["--config"] : "";
+  if (config_file.empty()) {
+    const std::string target = args["--target"];
+    cal::resolve_target(target, root);  // an unknown target lists the known ones
+    config_file = root + "/calibrations/" + target + ".yaml";
+    if (!fs::exists(config_file))
+      throw UsageError("no calibration config for target \"" + target + "\" (looked for " +
+                       config_file + "); pass one with --config");
+  }
+  cal::CalibrationConfig config = cal::load_calibration_config(config_file, root);
+  if (args.count("--target")) config.target = args["--target"];
+  if (args.count("--fidelity"))
+    config.fidelity = choose("--fidelity", args["--fidelity"], cal::fidelity_level_names());
+  if (args.count("--seed")) config.seeds = {to_long("--seed", args["--seed"], 0)};
+  if (args.count("--budget")) config.max_evaluations = to_long("--budget", args["--budget"], 1);
+  if (args.count("--wall-time"))
+    config.max_wall_seconds = double(to_long("--wall-time", args["--wall-time"], 1));
+  if (args.count("--optimizer")) {
+    config.optimizer.method = choose("--optimizer", args["--optimizer"], cal::optimizer_methods());
+    config.optimizer.global_stage = "none";
+  }
+  if (args.count("--model")) config.model = choose("--model", args["--model"], {"dem", "fake"});
+
+  const cal::Target target = cal::load_target_file(cal::resolve_target(config.target, root));
+  const std::string out =
+      args.count("--out") ? args["--out"] : "runs/" + target.name + "-" + config.fidelity;
+  io::ensure_directory(out);
+
+  cal::BatchModel model;
+  if (config.model == "fake") {
+    model = cal::as_batch_model(std::make_shared<cal::FakeModel>(
+        cal::FakeModelOptions{.noise = config.fake_noise, .failure = {}}));
+  } else {
+    model = cal::make_dem_model({.scene_file = config.scene_file});
+  }
+
+  cal::ObjectiveOptions oo;
+  oo.fidelity = config.fidelity;
+  oo.seed = config.seeds.front();
+  oo.penalty = config.penalty;
+  oo.max_evaluations = config.max_evaluations;
+  oo.max_wall_seconds = config.max_wall_seconds;
+  cal::Objective objective(config.space, target, config.weights, model, oo);
+
+  std::string command_line;
+  for (int i = 0; i < argc; ++i) command_line += (i ? " " : "") + std::string(argv[i]);
+  cal::LogHeader header;
+  header.target = target.name;
+  for (const auto& p : config.space.parameters()) header.parameter_paths.push_back(p.path);
+  header.residual_names = objective.residual_names();
+  header.n_tests = target.tests.size();
+  header.version_line = io::version_line("calibrate");
+  header.input_yaml = config.source_yaml + "\n---\n" + target.source_yaml;
+  header.command_line = command_line;
+  const std::string log_path = out + "/log.h5";
+  auto log = std::make_shared<cal::EvaluationLog>(log_path, header);
+  if (fs::exists(log_path)) {
+    const auto previous = cal::read_evaluation_log(log_path, header);
+    log->append(previous);
+    objective.prefill(previous);
+    std::cout << "resuming from " << log_path << ": " << previous.size()
+              << " finished evaluations reused" << std::endl;
+  }
+  objective.set_log(log);
+  objective.set_observer([&](const cal::Evaluation& e, bool cached) {
+    if (quiet) return;
+    const cal::Evaluation* best = objective.best();
+    std::printf("eval %ld/%ld %s%s | %s | objective %.6g | best %.6g | %.0f s left%s%s\n",
+                objective.points_asked(), config.max_evaluations, e.stage.c_str(),
+                cached ? " (cached)" : "", point_text(objective.space(), e.x).c_str(), e.objective,
+                best ? best->objective : NAN, objective.seconds_left(),
+                e.ok ? "" : " | FAILED: ", e.ok ? "" : e.failure.c_str());
+    std::fflush(stdout);
+  });
+
+  std::cout << "calibrating " << config.name << " against " << target.name << " (" << config.model
+            << " model, fidelity " << config.fidelity << ", " << config.space.size()
+            << " free parameters, budget " << config.max_evaluations << " evaluations) -> " << out
+            << std::endl;
+  const cal::CalibrationResult result = cal::run_calibration(objective, config);
+  cal::write_calibration_outputs(out, result, objective, config, header.version_line, command_line);
+  if (!result.ok) {
+    std::cerr << "calibrate: no evaluation succeeded; see " << out << "/report.md" << std::endl;
+    return 1;
+  }
+  constexpr double deg = 180.0 / 3.141592653589793;
+  std::printf("best objective %.6g after %ld evaluations (%ld DEM runs, %.1f s)\n",
+              result.best.objective, objective.points_asked(), objective.dem_runs(),
+              result.wall_seconds);
+  for (std::size_t i = 0; i < result.parameters.size(); ++i) {
+    const auto& p = result.parameters[i];
+    const io::Dim dim = objective.space()[i].dim;
+    std::printf("  %-16s %s +- %s%s\n", p.name.c_str(), io::format_quantity(p.value, dim).c_str(),
+                std::isfinite(p.std_error) ? io::format_quantity(p.std_error, dim).c_str() : "n/a",
+                p.identifiable ? "" : "  (not identifiable)");
+  }
+  std::printf("  phi %.2f deg (target %.2f), c %s (target %s)\n", result.best.macro.phi * deg,
+              target.phi ? target.phi->value * deg : NAN,
+              io::format_quantity(result.best.macro.c, io::Dim::Pressure).c_str(),
+              target.c ? io::format_quantity(target.c->value, io::Dim::Pressure).c_str() : "-");
+  std::cout << "wrote " << out << "/log.h5, summary.yaml, report.md" << std::endl;
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const UsageError& e) {
+    std::cerr << "calibrate: " << e.what() << "\n" << kUsage;
+    return 2;
+  } catch (const io::ConfigError& e) {
+    std::cerr << "calibrate: " << e.what() << std::endl;
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "calibrate: " << e.what() << std::endl;
+    return 1;
+  }
+}

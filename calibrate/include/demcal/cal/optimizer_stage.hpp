@@ -1,0 +1,42 @@
+// The optimizer drivers: one stage of a calibration run by Ceres (Levenberg-Marquardt on the
+// residual vector) or NLopt (derivative-free on the sum of squares), in unit-cube coordinates,
+// starting from a point and stopping at its own tolerances or the objective's budget.
+#pragma once
+
+#include <string>
+
+#include "demcal/cal/calibration_config.hpp"
+#include "demcal/cal/objective.hpp"
+
+namespace demcal::cal {
+
+struct StageResult {
+  std::string method;
+  Point x;               // where the optimizer ended (physical); the best seen is objective.best()
+  double objective = 0;  // its sum of squares
+  long points = 0;       // points asked for during the stage
+  std::string message;   // the optimizer's own termination message
+};
+
+// Ceres trust-region Levenberg-Marquardt, bounds [0, 1] per unit coordinate, Jacobian by central
+// differences of step options.fd_step (one-sided at a bound) evaluated as one batch with the
+// central point.
+StageResult run_ceres_stage(Objective& objective, const Point& start,
+                            const OptimizerOptions& options);
+
+// NLopt, method bobyqa | sbplx | crs2 | direct_l, at most max_points points.
+StageResult run_nlopt_stage(Objective& objective, const Point& start, const std::string& method,
+                            long max_points, const OptimizerOptions& options, long seed);
+
+// The central-difference Jacobian of the residuals with respect to the unit coordinates at x,
+// row-major (residuals x parameters), computed as one batch (counted against the budget only
+// if `count`). Also returns the residuals at x.
+struct Jacobian {
+  std::vector<double> residuals;
+  std::vector<double> J;  // residual_count x size, row-major
+  std::size_t rows = 0, cols = 0;
+};
+Jacobian unit_jacobian(Objective& objective, const Point& x, double step, const std::string& stage,
+                       bool count);
+
+}  // namespace demcal::cal

@@ -1,0 +1,111 @@
+// The calibration strategy and the uncertainty at the optimum (calibration.hpp).
+#include "demcal/cal/calibration.hpp"
+
+#include <Eigen/Dense>
+#include <cmath>
+
+namespace demcal::cal {
+
+std::vector<ParameterEstimate> estimate_uncertainty(const ParameterSpace& space, const Point& x,
+                                                    const Jacobian& jac, int* rank) {
+  const std::size_t n = space.size();
+  Eigen::MatrixXd J(jac.rows, n);
+  for (std::size_t r = 0; r < jac.rows; ++r)
+    for (std::size_t i = 0; i < n; ++i) J(r, i) = jac.J[r * n + i];
+  const Eigen::MatrixXd JtJ = J.transpose() * J;
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(JtJ);
+  const Eigen::VectorXd lambda = eig.eigenvalues();
+  const Eigen::MatrixXd V = eig.eigenvectors();
+  const double lmax = n ? std::max(lambda.maxCoeff(), 0.0) : 0.0;
+  // Directions with almost no curvature: the data do not constrain them.
+  const double tol = std::max(1e-10 * lmax, 1e-12);
+  Eigen::MatrixXd cov = Eigen::MatrixXd::Zero(n, n);
+  std::vector<bool> in_null(n, false);
+  int r = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    if (lambda(k) > tol) {
+      ++r;
+      cov += V.col(k) * V.col(k).transpose() / lambda(k);
+    } else {
+      for (std::size_t i = 0; i < n; ++i)
+        if (std::abs(V(i, k)) > 0.3) in_null[i] = true;
+    }
+  }
+  if (rank) *rank = r;
+  const std::vector<double> dxdu = space.unit_jacobian(x);
+  const std::vector<double> u = space.to_unit(x);
+  std::vector<ParameterEstimate> out;
+  for (std::size_t i = 0; i < n; ++i) {
+    ParameterEstimate e;
+    e.name = space[i].name;
+    e.path = space[i].path;
+    e.value = x[i];
+    const double sd_u = std::sqrt(std::max(cov(i, i), 0.0));
+    // One standard deviation wider than a quarter of the bounds: not identified by the data.
+    e.identifiable = !in_null[i] && sd_u < 0.25;
+    e.std_error = in_null[i] ? kNaN : sd_u * dxdu[i];
+    e.at_bound = u[i] <= 1e-9 || u[i] >= 1 - 1e-9;
+    out.push_back(e);
+  }
+  return out;
+}
+
+CalibrationResult run_calibration(Objective& objective, const CalibrationConfig& config) {
+  CalibrationResult result;
+  const OptimizerOptions& opt = config.optimizer;
+  const long seed = config.seeds.front();
+  Point x = objective.space().start();
+  objective.evaluate(x, "start");
+
+  if (opt.global_stage != "none" && !objective.budget_exhausted()) {
+    result.stages.push_back(
+        run_nlopt_stage(objective, x, opt.global_stage, opt.global_evaluations, opt, seed));
+    if (objective.best()) x = objective.best()->x;
+  }
+  if (!objective.budget_exhausted() && opt.method != "none") {
+    if (opt.method == "ceres") {
+      result.stages.push_back(run_ceres_stage(objective, x, opt));
+    } else {
+      const long left = config.max_evaluations - objective.points_asked();
+      result.stages.push_back(run_nlopt_stage(objective, x, opt.method, left, opt, seed));
+    }
+  }
+  if (!objective.best()) return result;
+  result.ok = true;
+  result.best = *objective.best();
+
+  const Jacobian jac = unit_jacobian(objective, result.best.x, opt.fd_step, "uncertainty", false);
+  result.parameters =
+      estimate_uncertainty(objective.space(), result.best.x, jac, &result.jacobian_rank);
+  for (const auto& p : result.parameters)
+    if (!p.identifiable) result.non_identifiable.push_back(p.name);
+  result.chi2 = result.best.objective;
+  result.dof = static_cast<long>(jac.rows) - static_cast<long>(objective.space().size());
+
+  result.spread.seeds.push_back(seed);
+  result.spread.phi.push_back(result.best.macro.phi);
+  result.spread.c.push_back(result.best.macro.c);
+  for (std::size_t k = 1; k < config.seeds.size(); ++k) {
+    const Evaluation e = objective.evaluate_at_seed(result.best.x, config.seeds[k], "seed_spread");
+    result.spread.seeds.push_back(config.seeds[k]);
+    result.spread.phi.push_back(e.ok ? e.macro.phi : kNaN);
+    result.spread.c.push_back(e.ok ? e.macro.c : kNaN);
+  }
+  const auto sd = [](const std::vector<double>& v) {
+    double m = 0, s = 0;
+    int n = 0;
+    for (double a : v)
+      if (std::isfinite(a)) m += a, ++n;
+    if (n < 2) return kNaN;
+    m /= n;
+    for (double a : v)
+      if (std::isfinite(a)) s += (a - m) * (a - m);
+    return std::sqrt(s / (n - 1));
+  };
+  result.spread.phi_sd = sd(result.spread.phi);
+  result.spread.c_sd = sd(result.spread.c);
+  result.wall_seconds = objective.elapsed_seconds();
+  return result;
+}
+
+}  // namespace demcal::cal

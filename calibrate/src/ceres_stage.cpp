@@ -1,0 +1,92 @@
+// The Ceres stage: a CostFunction whose every evaluation is one batch of the objective (central
+// point plus perturbed points), bounds on the unit cube, and a budget callback.
+#include <ceres/ceres.h>
+
+#include "demcal/cal/optimizer_stage.hpp"
+
+namespace demcal::cal {
+namespace {
+
+class BatchedCostFunction final : public ceres::CostFunction {
+ public:
+  BatchedCostFunction(Objective& objective, double step) : objective_(objective), step_(step) {
+    set_num_residuals(static_cast<int>(objective.residual_count()));
+    mutable_parameter_block_sizes()->push_back(static_cast<int>(objective.space().size()));
+  }
+
+  bool Evaluate(double const* const* parameters, double* residuals,
+                double** jacobians) const override {
+    // Past the budget every new step is refused; the callback then ends the solve.
+    if (objective_.budget_exhausted()) return false;
+    const std::size_t n = objective_.space().size();
+    const std::vector<double> u(parameters[0], parameters[0] + n);
+    const Point x = objective_.space().from_unit(u);
+    if (jacobians && jacobians[0]) {
+      const Jacobian jac = unit_jacobian(objective_, x, step_, "ceres", true);
+      std::copy(jac.residuals.begin(), jac.residuals.end(), residuals);
+      std::copy(jac.J.begin(), jac.J.end(), jacobians[0]);
+    } else {
+      const Evaluation e = objective_.evaluate(x, "ceres");
+      std::copy(e.residuals.begin(), e.residuals.end(), residuals);
+    }
+    return true;
+  }
+
+ private:
+  Objective& objective_;
+  double step_;
+};
+
+class BudgetCallback final : public ceres::IterationCallback {
+ public:
+  explicit BudgetCallback(const Objective& objective) : objective_(objective) {}
+  ceres::CallbackReturnType operator()(const ceres::IterationSummary&) override {
+    return objective_.budget_exhausted() ? ceres::SOLVER_TERMINATE_SUCCESSFULLY
+                                         : ceres::SOLVER_CONTINUE;
+  }
+
+ private:
+  const Objective& objective_;
+};
+
+}  // namespace
+
+StageResult run_ceres_stage(Objective& objective, const Point& start,
+                            const OptimizerOptions& options) {
+  const long asked_before = objective.points_asked();
+  const std::size_t n = objective.space().size();
+  std::vector<double> u = objective.space().to_unit(start);
+  ceres::Problem::Options problem_options;
+  problem_options.cost_function_ownership = ceres::TAKE_OWNERSHIP;
+  ceres::Problem problem(problem_options);
+  problem.AddResidualBlock(new BatchedCostFunction(objective, options.fd_step), nullptr, u.data());
+  for (std::size_t i = 0; i < n; ++i) {
+    problem.SetParameterLowerBound(u.data(), static_cast<int>(i), 0.0);
+    problem.SetParameterUpperBound(u.data(), static_cast<int>(i), 1.0);
+  }
+  ceres::Solver::Options solver;
+  solver.minimizer_type = ceres::TRUST_REGION;
+  solver.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
+  solver.linear_solver_type = ceres::DENSE_QR;
+  solver.max_num_iterations = static_cast<int>(options.max_iterations);
+  solver.function_tolerance = options.function_tolerance;
+  solver.parameter_tolerance = options.parameter_tolerance;
+  solver.gradient_tolerance = 1e-12;
+  solver.logging_type = ceres::SILENT;
+  solver.minimizer_progress_to_stdout = false;
+  solver.num_threads = 1;  // the objective parallelises its batches itself
+  BudgetCallback callback(objective);
+  solver.callbacks.push_back(&callback);
+  ceres::Solver::Summary summary;
+  ceres::Solve(solver, &problem, &summary);
+
+  StageResult r;
+  r.method = "ceres";
+  r.x = objective.space().from_unit(u);
+  r.objective = 2 * summary.final_cost;  // Ceres' cost is half the sum of squares
+  r.points = objective.points_asked() - asked_before;
+  r.message = summary.BriefReport() + "; " + summary.message;
+  return r;
+}
+
+}  // namespace demcal::cal

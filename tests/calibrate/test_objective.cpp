@@ -1,0 +1,180 @@
+// Objective: cache identity, batching, failed runs penalised and logged, log round trip and
+// resume without repeated evaluations, bounds never left.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <set>
+
+#include "demcal/cal/calibration.hpp"
+#include "fake_setup.hpp"
+
+using namespace demcal;
+using namespace demcal::cal;
+
+namespace {
+
+std::string temp_dir(const std::string& name) {
+  const auto d = std::filesystem::temp_directory_path() / ("demcal_cal_" + name);
+  std::filesystem::remove_all(d);
+  std::filesystem::create_directories(d);
+  return d.string();
+}
+
+ObjectiveOptions options(long budget) {
+  ObjectiveOptions o;
+  o.max_evaluations = budget;
+  o.seed = 7;
+  return o;
+}
+
+CalibrationConfig config(const std::string& method, long budget) {
+  CalibrationConfig c;
+  c.name = "test";
+  c.model = "fake";
+  c.space = test::twin_space();
+  c.optimizer.method = method;
+  c.max_evaluations = budget;
+  c.seeds = {7};
+  return c;
+}
+
+LogHeader header(const Objective& o) {
+  LogHeader h;
+  h.target = o.target().name;
+  for (const auto& p : o.space().parameters()) h.parameter_paths.push_back(p.path);
+  h.residual_names = o.residual_names();
+  h.n_tests = o.target().tests.size();
+  return h;
+}
+
+}  // namespace
+
+TEST(Objective, CacheReturnsIdenticalValues) {
+  auto fake = std::make_shared<FakeModel>(FakeModelOptions{.noise = 0.01, .failure = {}});
+  Objective obj(test::twin_space(), test::twin_target(), {}, as_batch_model(fake), options(100));
+  const Point x{0.42, 2.5e8, 0.3e6, 0.21};
+  const Evaluation a = obj.evaluate(x, "t");
+  const Evaluation b = obj.evaluate(x, "t");
+  EXPECT_EQ(fake->calls(), 1);
+  ASSERT_EQ(a.residuals.size(), b.residuals.size());
+  for (std::size_t i = 0; i < a.residuals.size(); ++i) EXPECT_EQ(a.residuals[i], b.residuals[i]);
+  // A different seed is a different evaluation with different noise.
+  const Evaluation c = obj.evaluate_at_seed(x, 8, "t");
+  EXPECT_EQ(fake->calls(), 2);
+  EXPECT_NE(c.residuals[0], a.residuals[0]);
+  // A fresh model gives bitwise the same value (the noise is seeded).
+  Objective again(
+      test::twin_space(), test::twin_target(), {},
+      as_batch_model(std::make_shared<FakeModel>(FakeModelOptions{.noise = 0.01, .failure = {}})),
+      options(100));
+  EXPECT_EQ(again.evaluate(x, "t").objective, a.objective);
+}
+
+TEST(Objective, JacobianPointsRunAsOneBatch) {
+  auto fake = std::make_shared<FakeModel>();
+  Objective obj(test::twin_space(), test::twin_target(), {}, as_batch_model(fake), options(100));
+  unit_jacobian(obj, test::twin_space().start(), 0.02, "t", true);
+  EXPECT_EQ(fake->batches(), 1);
+  EXPECT_EQ(fake->calls(), 9);  // centre + 2 per parameter
+}
+
+TEST(Objective, FailedRunIsRecordedPenalisedAndTheOptimizerGoesOn) {
+  // Friction above 0.6 is "unstable": those runs fail, the optimizer must still find the truth.
+  FakeModelOptions fo;
+  fo.failure = [](const ModelInput& in) -> std::string {
+    return in.values.at("materials.ball_ball.friction") > 0.6 ? "overlap beyond 5 % of radius" : "";
+  };
+  auto fake = std::make_shared<FakeModel>(fo);
+  Objective obj(test::twin_space(), test::twin_target(), {}, as_batch_model(fake), options(300));
+  const std::string dir = temp_dir("failure");
+  auto log = std::make_shared<EvaluationLog>(dir + "/log.h5", header(obj));
+  obj.set_log(log);
+  const Evaluation bad = obj.evaluate({0.9, 2e8, 0.35e6, 0.2}, "probe");
+  EXPECT_FALSE(bad.ok);
+  EXPECT_NE(bad.failure.find("overlap"), std::string::npos);
+  for (double r : bad.residuals) {
+    EXPECT_TRUE(std::isfinite(r));
+    EXPECT_EQ(r, obj.options().penalty);
+  }
+  const CalibrationResult res = run_calibration(obj, config("bobyqa", 300));
+  ASSERT_TRUE(res.ok);
+  EXPECT_NEAR(res.best.x[0], 0.5, 0.025);
+  const auto logged = read_evaluation_log(dir + "/log.h5", header(obj));
+  bool found_failure = false;
+  for (const auto& e : logged)
+    if (!e.ok && e.failure.find("overlap") != std::string::npos) found_failure = true;
+  EXPECT_TRUE(found_failure);
+}
+
+TEST(Objective, BoundsAreNeverLeft) {
+  for (const char* method : {"ceres", "bobyqa", "sbplx", "crs2", "direct_l"}) {
+    const ParameterSpace space = test::twin_space();
+    FakeModelOptions fo;
+    fo.failure = [&space](const ModelInput& in) -> std::string {
+      for (const auto& p : space.parameters()) {
+        const double v = in.values.at(p.path);
+        if (v < p.lower || v > p.upper) ADD_FAILURE() << p.path << " = " << v << " out of bounds";
+      }
+      return "";
+    };
+    // A target far outside what the bounds allow pushes every optimizer against them.
+    Target target = test::twin_target();
+    for (auto& t : target.tests) t.q_f->value *= 3;
+    Objective obj(space, target, {}, as_batch_model(std::make_shared<FakeModel>(fo)), options(80));
+    const auto res = run_calibration(obj, config(method, 80));
+    ASSERT_TRUE(res.ok) << method;
+    for (std::size_t i = 0; i < space.size(); ++i) {
+      EXPECT_GE(res.best.x[i], space[i].lower) << method;
+      EXPECT_LE(res.best.x[i], space[i].upper) << method;
+    }
+  }
+}
+
+TEST(Objective, KillAndRestartResumesWithoutRepeatingEvaluations) {
+  for (const char* method : {"ceres", "bobyqa"}) {
+    const std::string dir = temp_dir(std::string("resume_") + method);
+    const auto run = [&](long budget, long* calls) {
+      auto fake = std::make_shared<FakeModel>(FakeModelOptions{.noise = 0.002, .failure = {}});
+      Objective obj(test::twin_space(), test::twin_target(), {}, as_batch_model(fake),
+                    options(budget));
+      const std::string path = dir + "/log.h5";
+      auto log = std::make_shared<EvaluationLog>(path, header(obj));
+      if (std::filesystem::exists(path)) {
+        const auto previous = read_evaluation_log(path, header(obj));
+        log->append(previous);
+        obj.prefill(previous);
+      }
+      obj.set_log(log);
+      const auto res = run_calibration(obj, config(method, budget));
+      *calls = fake->calls();
+      return std::make_pair(res, log->evaluations().size());
+    };
+    long calls_short = 0, calls_resumed = 0, calls_full = 0;
+    const auto [short_res, logged_short] = run(12, &calls_short);
+    const auto [resumed, logged_resumed] = run(60, &calls_resumed);
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir);
+    const auto [full, logged_full] = run(60, &calls_full);
+    // Every model call is logged once: the resumed run recomputes nothing the short one did,
+    // and follows the uninterrupted run's path (its extra points are the short run's final
+    // uncertainty Jacobian, reused rather than repeated).
+    EXPECT_EQ(calls_short + calls_resumed, static_cast<long>(logged_resumed)) << method;
+    EXPECT_LE(calls_resumed, calls_full) << method;
+    EXPECT_EQ(calls_full, static_cast<long>(logged_full)) << method;
+    EXPECT_EQ(resumed.best.objective, full.best.objective) << method;
+    // No key twice in the log.
+    const auto ev = read_evaluation_log(
+        dir + "/log.h5",
+        LogHeader{"twin",
+                  {"materials.ball_ball.friction", "materials.ball_ball.effective_modulus",
+                   "materials.ball_ball.bond.effective_modulus", "specimen.porosity"},
+                  residual_names(test::twin_target(), {}),
+                  5,
+                  "",
+                  "",
+                  ""});
+    std::set<std::string> keys;
+    for (const auto& e : ev)
+      EXPECT_TRUE(keys.insert(evaluation_key(e.x, e.fidelity, e.seed)).second);
+  }
+}
