@@ -24,3 +24,7 @@ target_link_libraries(triaxial PRIVATE demcal_experiments demcal_warnings)
 
 add_executable(analyze apps/analyze.cpp)
 target_link_libraries(analyze PRIVATE demcal_experiments demcal_warnings)
+
+target_sources(demcal_experiments PRIVATE src/dem_scene.cpp)
+add_executable(dem apps/dem.cpp)
+target_link_libraries(dem PRIVATE demcal_experiments demcal_warnings)

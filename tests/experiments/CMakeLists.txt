@@ -21,3 +21,10 @@ demcal_add_test(NAME test_triaxial
     test_triaxial_servo.cpp
     test_triaxial_specimen.cpp
   LIBS demcal_experiments)
+
+# dem_run_examples: the verification scenes of configs/scenes/verification/ through `dem run`.
+add_test(NAME dem_run_examples
+  COMMAND ${CMAKE_COMMAND} -DDEM=$<TARGET_FILE:dem> -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
+          -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/dem_run_examples
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/dem_run_examples.cmake)
+set_tests_properties(dem_run_examples PROPERTIES LABELS unit TIMEOUT 300)
