@@ -24,7 +24,8 @@ namespace demcal::exp::testing {
 inline const char* kGroupB = DEMCAL_SOURCE_DIR "/configs/scenes/weng2013_groupB.yaml";
 
 inline void use_test_threads() {
-  if (std::getenv("OMP_NUM_THREADS") == nullptr) omp_set_num_threads(1);
+  const char* env = std::getenv("OMP_NUM_THREADS");
+  if (env == nullptr || *env == '\0') omp_set_num_threads(1);
 }
 
 // The group B scene (fidelity ci and seed 1 unless overridden).

@@ -1,0 +1,82 @@
+// Protocol options and scene validation. References: the protocol's own contract
+// (triaxial.hpp: stop once the peak is found and passed; DESIGN.md §4 "a scene pays only for
+// what it uses") and the config layer's contract (io/diagnostics.hpp: every problem reported
+// at once with its YAML path).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdio>
+
+#include "demcal/io/diagnostics.hpp"
+#include "test_triaxial_helpers.hpp"
+
+namespace demcal::exp {
+namespace {
+
+// Reference: the same test without the early stop (runs to max_axial_strain). Group B at
+// 1.6 MPa peaks near 8 % axial strain at ci, well before the 15 % maximum.
+TEST(TriaxialProtocol, StopAfterPeakEndsEarlierWithFewerSteps) {
+  const Scene scene = testing::group_b();
+  const auto spec = testing::cached_specimen(scene);
+  const TriaxialResult full = run_triaxial(scene, {.sigma_3 = 1.6e6}, spec);
+  const TriaxialResult early =
+      run_triaxial(scene, {.sigma_3 = 1.6e6, .stop_after_peak = true}, spec);
+  ASSERT_TRUE(full.ok) << full.failure;
+  ASSERT_TRUE(early.ok) << early.failure;
+  ASSERT_TRUE(early.summary.peak_found);
+  const double eps_max = scene.protocol.max_axial_strain;
+  EXPECT_GE(full.series.eps_1.back(), eps_max);
+  EXPECT_LT(early.series.eps_1.back(), eps_max);
+  EXPECT_LT(early.summary.steps, full.summary.steps);
+  // Stopped only once the peak was passed by the margin in strain ...
+  EXPECT_GE(early.series.eps_1.back(), early.summary.eps_1_f + scene.protocol.stop_margin_strain);
+  // ... and the two runs are the same test up to the stop: identical samples. (The q_f of
+  // the two may differ: the early stop cannot see a later rise. Here the full run's q climbs
+  // again after the first peak and ends higher, so q_f(early) <= q_f(full).)
+  ASSERT_LE(early.series.size(), full.series.size());
+  EXPECT_TRUE(std::equal(early.series.sigma_1.begin(), early.series.sigma_1.end(),
+                         full.series.sigma_1.begin()));
+  EXPECT_TRUE(std::equal(early.series.sigma_3.begin(), early.series.sigma_3.end(),
+                         full.series.sigma_3.begin()));
+  EXPECT_LE(early.summary.q_f, full.summary.q_f);
+  std::printf("early stop at eps_1 %.4f after %ld steps (peak %.3f MPa at %.4f); full run %ld "
+              "steps to %.4f, q_f %.3f MPa\n",
+              early.series.eps_1.back(), early.summary.steps, early.summary.q_f / 1e6,
+              early.summary.eps_1_f, full.summary.steps, full.series.eps_1.back(),
+              full.summary.q_f / 1e6);
+}
+
+// Reference: io::ConfigError lists every problem with its path. A modulus without its unit
+// and a porosity outside (0.05, 0.6) are both reported, in one error.
+TEST(TriaxialProtocol, BadSceneOverridesReportEveryPath) {
+  try {
+    testing::group_b({{"materials.ball_ball.effective_modulus", "200"},
+                      {"specimen.porosity", "0.9"}});
+    FAIL() << "expected io::ConfigError";
+  } catch (const io::ConfigError& e) {
+    const std::string what = e.what();
+    std::vector<std::string> paths;
+    for (const io::Problem& p : e.problems()) paths.push_back(p.path);
+    EXPECT_NE(std::find(paths.begin(), paths.end(), "materials.ball_ball.effective_modulus"),
+              paths.end())
+        << what;
+    EXPECT_NE(std::find(paths.begin(), paths.end(), "specimen.porosity"), paths.end()) << what;
+    EXPECT_NE(what.find("materials.ball_ball.effective_modulus"), std::string::npos) << what;
+    EXPECT_NE(what.find("specimen.porosity"), std::string::npos) << what;
+    std::printf("%s\n", what.c_str());
+  }
+}
+
+// Reference: set_scalar_by_path's contract; an override of a path the scene lacks is an
+// error naming it (overrides never add keys).
+TEST(TriaxialProtocol, OverrideOfUnknownPathIsRefused) {
+  try {
+    testing::group_b({{"materials.ball_ball.stiffnes", "1"}});
+    FAIL() << "expected io::ConfigError";
+  } catch (const io::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("stiffnes"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace demcal::exp
