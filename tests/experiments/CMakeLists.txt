@@ -18,6 +18,7 @@ add_test(NAME analyze_cli
 set_tests_properties(analyze_cli PROPERTIES LABELS unit TIMEOUT 300)
 demcal_add_test(NAME test_triaxial
   SOURCES
+    test_triaxial_golden.cpp
     test_triaxial_protocol.cpp
     test_triaxial_servo.cpp
     test_triaxial_specimen.cpp

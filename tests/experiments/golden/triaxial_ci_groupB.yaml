@@ -1,0 +1,12 @@
+# Golden summary of the regression run in tests/experiments/test_triaxial_golden.cpp:
+# weng2013_groupB, fidelity ci, seed 1, sigma_3 0.8 MPa, unload-reload cycles.
+# SI units. Regenerate with DEMCAL_REGENERATE_GOLDEN=1 (see the test file header).
+build: "gcc 12.2.0, NDEBUG, FMA, AVX2, AVX512F, glibc 2.36, AMD EPYC"
+balls: 567
+bonds_installed: 1771
+steps: 12759
+loops: 2
+q_f: 1836938.6456190131          # Pa
+eps_v_end: -0.016941709290368978
+sigma_3_final: 801899.70446428622  # Pa, last shearing sample
+G_mean: 52322721.379881471       # Pa, mean over the loops
