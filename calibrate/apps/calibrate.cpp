@@ -30,7 +30,9 @@ const char* kUsage =
     "usage: calibrate --target NAME [--config FILE] [--fidelity ci|fast|standard|high|full]\n"
     "                 [--seed N] [--out DIR] [--budget N] [--wall-time SECONDS]\n"
     "                 [--optimizer ceres|bobyqa|sbplx|crs2|direct_l] [--model dem|fake]\n"
-    "                 [--quiet]\n"
+    "                 [--quiet] [--check]\n"
+    "  --check: exit 3 unless fitted phi is within 1.0 deg and c within 0.02 MPa of the\n"
+    "  target's envelope (the CI calibration check).\n"
     "  --config defaults to configs/calibrations/<target>.yaml; --out to "
     "runs/<target>-<fidelity>.\n"
     "  Rerun the same command with the same --out to resume: finished evaluations are reused.\n";
@@ -71,11 +73,16 @@ int run(int argc, char** argv) {
   std::cout << io::version_line("calibrate") << std::endl;
   std::map<std::string, std::string> args;
   bool quiet = false;
+  bool check = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--help" || a == "-h") {
       std::cout << kUsage;
       return 0;
+    }
+    if (a == "--check") {
+      check = true;
+      continue;
     }
     if (a == "--quiet") {
       quiet = true;
@@ -140,7 +147,10 @@ int run(int argc, char** argv) {
   cal::Objective objective(config.space, target, config.weights, model, oo);
 
   std::string command_line;
-  for (int i = 0; i < argc; ++i) command_line += (i ? " " : "") + std::string(argv[i]);
+  for (int i = 0; i < argc; ++i) {
+    if (i) command_line += ' ';
+    command_line += argv[i];
+  }
   cal::LogHeader header;
   header.target = target.name;
   for (const auto& p : config.space.parameters()) header.parameter_paths.push_back(p.path);
@@ -196,6 +206,13 @@ int run(int argc, char** argv) {
               io::format_quantity(result.best.macro.c, io::Dim::Pressure).c_str(),
               target.c ? io::format_quantity(target.c->value, io::Dim::Pressure).c_str() : "-");
   std::cout << "wrote " << out << "/log.h5, summary.yaml, report.md" << std::endl;
+  if (check) {
+    const bool phi_ok =
+        target.phi && std::abs(result.best.macro.phi - target.phi->value) * deg <= 1.0;
+    const bool c_ok = target.c && std::abs(result.best.macro.c - target.c->value) <= 0.02e6;
+    std::printf("check: phi %s, c %s\n", phi_ok ? "ok" : "FAILED", c_ok ? "ok" : "FAILED");
+    if (!phi_ok || !c_ok) return 3;
+  }
   return 0;
 }
 

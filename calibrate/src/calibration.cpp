@@ -79,6 +79,8 @@ CalibrationResult run_calibration(Objective& objective, const CalibrationConfig&
       estimate_uncertainty(objective.space(), result.best.x, jac, &result.jacobian_rank);
   for (const auto& p : result.parameters)
     if (!p.identifiable) result.non_identifiable.push_back(p.name);
+  // The uncertainty points may have found a better one: keep the best seen, whatever found it.
+  if (objective.best()->objective < result.best.objective) result.best = *objective.best();
   result.chi2 = result.best.objective;
   result.dof = static_cast<long>(jac.rows) - static_cast<long>(objective.space().size());
 

@@ -8,3 +8,10 @@ demcal_add_test(NAME test_calibrate
     test_objective.cpp
     test_twin_experiment.cpp
   LIBS demcal_calibrate)
+
+# The CI calibration check on the DEM (DESIGN.md §8, issue 6): ci fidelity, from 3 deg and
+# 30 kPa away, must end within 1.0 deg and 0.02 MPa of the group-B envelope.
+add_test(NAME calibration_ci_weng2013_groupB
+         COMMAND calibrate --config ${CMAKE_SOURCE_DIR}/configs/calibrations/ci.yaml
+                 --target weng2013_groupB --out ${CMAKE_BINARY_DIR}/runs/calibration_ci --check)
+set_tests_properties(calibration_ci_weng2013_groupB PROPERTIES LABELS calibration TIMEOUT 900)
