@@ -144,6 +144,7 @@ int run(int argc, char** argv) {
   oo.penalty = config.penalty;
   oo.max_evaluations = config.max_evaluations;
   oo.max_wall_seconds = config.max_wall_seconds;
+  oo.fixed = config.fixed;
   cal::Objective objective(config.space, target, config.weights, model, oo);
 
   std::string command_line;

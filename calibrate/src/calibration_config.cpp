@@ -112,6 +112,20 @@ CalibrationConfig parse_calibration_config(const YAML::Node& document,
     diag.error(root.path_of("parameters"), e.what());
   }
 
+  if (auto f = root.optional_child("fixed")) {
+    for (const std::string& key : f->keys()) {
+      const std::string value = f->string(key);
+      if (scene_doc) {
+        try {
+          io::get_scalar_by_path(*scene_doc, key);
+        } catch (const std::exception& e) {
+          diag.error(f->path_of(key), "not a scalar of scene " + c.scene_file + ": " + e.what());
+        }
+      }
+      c.fixed[key] = value;
+    }
+  }
+
   if (auto w = root.optional_child("weights")) {
     const auto weight = [&](const char* key, double def) {
       return w->number_or(key, def, io::Range::non_negative());

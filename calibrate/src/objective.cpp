@@ -26,6 +26,7 @@ bool Objective::budget_exhausted() const {
 
 ModelInput Objective::model_input(const Point& x, long seed) const {
   ModelInput in;
+  in.overrides = options_.fixed;
   for (std::size_t i = 0; i < space_.size(); ++i) {
     in.values[space_[i].path] = x[i];
     in.overrides[space_[i].path] = space_.scene_text(i, x[i]);

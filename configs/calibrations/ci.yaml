@@ -7,6 +7,11 @@ target: weng2013_groupB
 model: dem
 fidelity: ci
 seeds: [1]
+# The truncated ci grading packs looser than the paper's 11:1 grading: with the paper's
+# medium-loose mu_gen 0.5 its envelope tops out near phi 34 deg even at mu 1.0 (measured),
+# so the ci calibration generates dense (the paper's dense mu_gen, 0.01).
+fixed:
+  specimen.generation_friction: "0.01"
 parameters:
   - {path: materials.ball_ball.friction, name: mu, lower: 0.1, upper: 1.0, start: 0.3, scale: linear}
   - {path: materials.ball_ball.bond.effective_modulus, name: bond_E_star, lower: 0.05 MPa,

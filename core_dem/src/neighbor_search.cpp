@@ -11,7 +11,7 @@
 namespace demcal::dem {
 
 void NeighborSearch::find_pairs(const std::vector<Vec3>& pos, const std::vector<double>& radius,
-                                double skin, std::vector<std::uint64_t>& pairs) {
+                                double skin, std::vector<std::uint64_t>& pairs, int threads) {
   pairs.clear();
   const std::size_t n = pos.size();
   if (n < 2) return;
@@ -78,9 +78,10 @@ void NeighborSearch::find_pairs(const std::vector<Vec3>& pos, const std::vector<
     }
   }
 
-  const int n_threads = omp_get_max_threads();
+  const int n_threads = threads > 0 ? threads : omp_get_max_threads();
   thread_pairs_.resize(n_threads);
-#pragma omp parallel
+  for (auto& v : thread_pairs_) v.clear();
+#pragma omp parallel num_threads(n_threads)
   {
     std::vector<std::uint64_t>& local = thread_pairs_[omp_get_thread_num()];
     local.clear();

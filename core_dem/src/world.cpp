@@ -43,6 +43,12 @@ std::string body_text(std::size_t b, const Bodies& bodies) {
 
 }  // namespace
 
+int World::step_threads() const {
+  if (settings.threads > 0) return settings.threads;
+  if (bodies.size() < WorldSettings::kSerialBelow) return 1;
+  return omp_get_max_threads();
+}
+
 double World::plane_area(const PlaneWall& w) const {
   if (w.area > 0.0) return w.area;
   if (cylinder) return std::numbers::pi * cylinder->radius * cylinder->radius;
@@ -97,7 +103,7 @@ void World::rebuild() {
   } else {
     skin_ = 0.4 * *std::min_element(bodies.radius.begin(), bodies.radius.end());
   }
-  search_.find_pairs(bodies.pos, bodies.radius, skin_, pairs_);
+  search_.find_pairs(bodies.pos, bodies.radius, skin_, pairs_, step_threads());
   contacts_.rebuild(pairs_, n);
   pos_at_rebuild_ = bodies.pos;
   max_disp_ = 0.0;
@@ -204,7 +210,8 @@ void World::ball_ball_forces() {
   long bad = std::numeric_limits<long>::max();
   long broken = 0;
 
-#pragma omp parallel for schedule(static) reduction(min : bad) reduction(+ : broken)
+  const int nt = step_threads();
+#pragma omp parallel for num_threads(nt) schedule(static) reduction(min : bad) reduction(+ : broken)
   for (std::size_t c = 0; c < nc; ++c) {
     const std::uint32_t i = C.i[c], j = C.j[c];
     const Vec3 d = pos[j] - pos[i];
@@ -326,7 +333,10 @@ void World::integrate() {
   double max_d2 = 0.0;
   long bad = std::numeric_limits<long>::max();
 
-#pragma omp parallel for schedule(static) reduction(max : max_d2) reduction(min : bad)
+  const int nt = step_threads();
+#pragma omp parallel for num_threads(nt) schedule(static) reduction(max                     \
+                                                                    : max_d2) reduction(min \
+                                                                                        : bad)
   for (std::size_t blk = 0; blk < n_blocks; ++blk) {
     WallPartial* part = wall_partials_.data() + blk * std::max<std::size_t>(nw, 1);
     for (std::size_t w = 0; w < nw; ++w) part[w] = WallPartial{};
@@ -509,7 +519,7 @@ long World::install_bonds(double bond_gap) {
   contacts_.enable_bonds();
   // Candidate pairs must reach the bond gap even when it exceeds the skin.
   if (bond_gap >= skin_) {
-    search_.find_pairs(bodies.pos, bodies.radius, bond_gap * 1.01, pairs_);
+    search_.find_pairs(bodies.pos, bodies.radius, bond_gap * 1.01, pairs_, step_threads());
     contacts_.rebuild(pairs_, bodies.size());
     pos_at_rebuild_ = bodies.pos;
     max_disp_ = 0.0;

@@ -156,7 +156,7 @@ Scene parse_scene(const YAML::Node& document, const std::string& source_name,
   if (pr.has("cycle_fractions"))
     s.protocol.cycle_fractions = pr.number_list("cycle_fractions", Range{0.0, 1.0, true, true});
   s.protocol.cycle_unload_fraction =
-      pr.number_or("cycle_unload_fraction", 0.5, Range{0.0, 1.0, false, true});
+      pr.number_or("cycle_unload_fraction", 0.7, Range{0.0, 1.0, false, true});
   s.protocol.consolidation_tolerance =
       pr.number_or("consolidation_tolerance", 0.005, Range{0.0, 0.1, true, false});
   s.protocol.consolidation_ufr =

@@ -27,6 +27,10 @@ dem::World build_world(const Scene& scene, const Specimen& spec) {
   dem::World w;
   w.settings.local_damping = scene.numerics.local_damping;
   w.settings.dt_safety = scene.numerics.timestep_safety;
+  w.settings.threads = scene.numerics.threads;
+  // Generation may leave deep overlaps where the porosity is near the level's limit; they are
+  // relieved by consolidation, so the overlap guard is strict only while shearing.
+  w.settings.max_overlap_fraction = 1.0;
   w.ball_law = scene.materials.ball_ball;
   dem::PlaneWall bottom, top;
   bottom.point = {0, 0, 0};
@@ -137,6 +141,7 @@ TriaxialResult run_triaxial(const Scene& scene, const TriaxialRequest& req,
 
     // Shearing: platens at constant speed, lateral servo holds sigma_3.
     w.stage = "shearing";
+    w.settings.max_overlap_fraction = 0.5;
     const double h0 = platen_gap(w);
     const double r0 = w.cylinder->radius;
     const double v_platen = 0.5 * eps_dot * h0;
@@ -167,8 +172,10 @@ TriaxialResult run_triaxial(const Scene& scene, const TriaxialRequest& req,
     // the unload-reload loops and the peak are resolved however fast the level shears.
     const double expected_steps = pr.max_axial_strain / (eps_dot * w.dt());
     const long every = std::clamp(static_cast<long>(expected_steps / 600.0), 1L, pr.sample_every);
+    // Loops span a small strain range: sample them eight times as densely.
+    const long every_loop = std::max(1L, every / 8);
     while (w.step_count() - shear_step0 < max_shear_steps) {
-      w.step(every);
+      w.step(phase == Phase::Loading ? every : every_loop);
       const double h = platen_gap(w), r = w.cylinder->radius;
       const double eps_1 = -(h - h0) / h0;
       const double eps_r = -(r - r0) / r0;

@@ -74,8 +74,8 @@ TEST(Assembly, ServoWallReachesAndHoldsTargetStress) {
 
 TEST(Assembly, BitwiseIdenticalAtOneAndTwoThreads) {
   auto run = [](int threads) {
-    omp_set_num_threads(threads);
     World w;
+    w.settings.threads = threads;  // explicit: small scenes would run serial by default
     w.ball_law.effective_modulus = 1e8;
     w.ball_law.friction = 0.5;
     ParallelBondLaw b;
@@ -93,7 +93,6 @@ TEST(Assembly, BitwiseIdenticalAtOneAndTwoThreads) {
   };
   const World a = run(1);
   const World b = run(2);
-  omp_set_num_threads(omp_get_num_procs());
   ASSERT_EQ(a.bodies.size(), b.bodies.size());
   EXPECT_EQ(std::memcmp(a.bodies.pos.data(), b.bodies.pos.data(), sizeof(Vec3) * a.bodies.size()),
             0);

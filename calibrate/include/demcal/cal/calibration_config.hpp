@@ -5,6 +5,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -38,6 +39,8 @@ struct CalibrationConfig {
   std::string fidelity = "ci";
   std::vector<long> seeds{1};  // the first is fitted; the others give the seed spread
   ParameterSpace space;
+  // Scene values the calibration sets but does not fit (scene path -> YAML scalar text).
+  std::map<std::string, std::string> fixed;
   ResidualWeights weights;
   OptimizerOptions optimizer;
   double penalty = 1e3;

@@ -6,6 +6,7 @@
 
 #include <chrono>
 #include <functional>
+#include <map>
 #include <memory>
 #include <unordered_map>
 
@@ -18,9 +19,10 @@ namespace demcal::cal {
 struct ObjectiveOptions {
   std::string fidelity = "ci";
   long seed = 1;
-  double penalty = 1e3;            // residual of a failed run (each component)
-  long max_evaluations = 100;      // budget: points asked for (cache hits included)
-  double max_wall_seconds = 3600;  // budget: wall time of this process
+  double penalty = 1e3;                      // residual of a failed run (each component)
+  long max_evaluations = 100;                // budget: points asked for (cache hits included)
+  double max_wall_seconds = 3600;            // budget: wall time of this process
+  std::map<std::string, std::string> fixed;  // scene overrides applied to every point
 };
 
 class Objective {

@@ -14,8 +14,9 @@ class NeighborSearch {
  public:
   // All pairs (i < j) with |x_i - x_j| - r_i - r_j < skin, as keys (i << 32 | j), sorted.
   // The result does not depend on the number of threads.
+  // threads: OpenMP threads to use (0: all available).
   void find_pairs(const std::vector<Vec3>& pos, const std::vector<double>& radius, double skin,
-                  std::vector<std::uint64_t>& pairs);
+                  std::vector<std::uint64_t>& pairs, int threads = 0);
 
   int size_classes() const { return static_cast<int>(grids_.size()); }
 

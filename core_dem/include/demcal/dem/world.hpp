@@ -28,6 +28,11 @@ struct WorldSettings {
   double max_overlap_fraction = 0.5;  // of the smaller radius; beyond it the run stops
   bool density_scaling = false;     // inertial masses scaled so each body's critical step is equal
   double density_scaling_dt = 0.0;  // s, the step density scaling aims at (required when on)
+  // OpenMP threads of the step loops; 0: all available, except that scenes under
+  // kSerialBelow bodies run on one (a parallel region then costs more than it saves, and
+  // oversubscribed cores make it far worse). Results do not depend on this.
+  int threads = 0;
+  static constexpr std::size_t kSerialBelow = 2000;
 };
 
 // Energy bookkeeping with real masses (J).
@@ -113,6 +118,7 @@ class World {
     Vec3 f;
   };
   std::vector<WallPartial> wall_partials_;
+  int step_threads() const;
   int n_walls() const { return static_cast<int>(planes.size()) + (cylinder ? 1 : 0); }
 };
 

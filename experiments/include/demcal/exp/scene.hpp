@@ -68,7 +68,7 @@ struct Protocol {
   std::vector<double> confining_pressures;  // Pa
   double max_axial_strain = 0.15;
   std::vector<double> cycle_fractions{0.30, 0.55};  // of the estimated peak q
-  double cycle_unload_fraction = 0.5;      // unload each loop down to this fraction of its q
+  double cycle_unload_fraction = 0.7;      // unload each loop down to this fraction of its q
   double consolidation_tolerance = 0.005;  // relative sigma_3 error
   double consolidation_ufr = 0.01;         // unbalanced-force ratio to accept consolidation
   double servo_gain = 0.5;                 // a
