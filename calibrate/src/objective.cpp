@@ -52,6 +52,8 @@ void Objective::prefill(const std::vector<Evaluation>& evaluations) {
     dem_runs_ += e.macro.dem_runs;
     consider_best(e);
   }
+  // The budget is of distinct evaluations: those in the log count once, replays are free.
+  points_asked_ = static_cast<long>(cache_.size());
 }
 
 std::vector<Evaluation> Objective::run_batch(const std::vector<Point>& points, long seed,
@@ -112,7 +114,7 @@ std::vector<Evaluation> Objective::run_batch(const std::vector<Point>& points, l
   for (std::size_t k = 0; k < points.size(); ++k) {
     out[k] = cache_.at(keys[k]);
     const bool was_new = pending.count(keys[k]) && pending[keys[k]] == k;
-    if (count) ++points_asked_;
+    if (count && was_new) ++points_asked_;  // cache hits (Ceres re-asks points) are free
     if (observer_) observer_(out[k], !was_new);
   }
   return out;

@@ -7,6 +7,10 @@ target: weng2013_groupB
 model: dem
 fidelity: ci
 seeds: [1, 2]
+# At ci fidelity the truncated grading needs the paper's dense generation (mu_gen 0.01) to
+# reach the group-B friction angle; see configs/calibrations/ci.yaml.
+fixed:
+  specimen.generation_friction: "0.01"
 parameters:
   - {path: materials.ball_ball.friction, name: mu, lower: 0.1, upper: 1.0, start: 0.5, scale: linear}
   - {path: materials.ball_ball.effective_modulus, name: E_star, lower: 50 MPa, upper: 800 MPa,

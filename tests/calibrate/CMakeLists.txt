@@ -11,7 +11,8 @@ demcal_add_test(NAME test_calibrate
 
 # The CI calibration check on the DEM (DESIGN.md §8, issue 6): ci fidelity, from 3 deg and
 # 30 kPa away, must end within 1.0 deg and 0.02 MPa of the group-B envelope.
+# It starts from an empty run directory each time: a leftover log would be resumed and the
+# check would pass without running the DEM.
 add_test(NAME calibration_ci_weng2013_groupB
-         COMMAND calibrate --config ${CMAKE_SOURCE_DIR}/configs/calibrations/ci.yaml
-                 --target weng2013_groupB --out ${CMAKE_BINARY_DIR}/runs/calibration_ci --check)
+         COMMAND sh -c "rm -rf '${CMAKE_BINARY_DIR}/runs/calibration_ci' && '$<TARGET_FILE:calibrate>' --config '${CMAKE_SOURCE_DIR}/configs/calibrations/ci.yaml' --target weng2013_groupB --out '${CMAKE_BINARY_DIR}/runs/calibration_ci' --check")
 set_tests_properties(calibration_ci_weng2013_groupB PROPERTIES LABELS calibration TIMEOUT 900)

@@ -20,7 +20,7 @@ struct ObjectiveOptions {
   std::string fidelity = "ci";
   long seed = 1;
   double penalty = 1e3;                      // residual of a failed run (each component)
-  long max_evaluations = 100;                // budget: points asked for (cache hits included)
+  long max_evaluations = 100;                // budget: distinct evaluations (cache hits free)
   double max_wall_seconds = 3600;            // budget: wall time of this process
   std::map<std::string, std::string> fixed;  // scene overrides applied to every point
 };
