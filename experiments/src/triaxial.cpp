@@ -187,6 +187,12 @@ TriaxialResult run_triaxial(const Scene& scene, const TriaxialRequest& req,
       s.eps_v.push_back(eps_1 + 2 * eps_r);
       s.sigma_1.push_back(s1);
       s.sigma_3.push_back(s3);
+      ShearDiagnostics& d = res.diagnostics;
+      d.coordination.push_back(w.coordination_number());
+      d.bonds_intact.push_back(static_cast<double>(w.bonds_intact()));
+      d.bonds_broken.push_back(static_cast<double>(w.bonds_broken()));
+      d.unbalanced_force_ratio.push_back(w.unbalanced_force_ratio());
+      d.kinetic_energy.push_back(w.energies().kinetic);
       const std::size_t idx = s.size() - 1;
       // Integral action on the lateral servo: the proportional law needs a standing error to
       // keep the wall moving as the specimen deforms (2-4 % at ci), so shift its target by a

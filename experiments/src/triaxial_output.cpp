@@ -67,15 +67,42 @@ void write_triaxial_results(const std::string& dir, const Scene& scene,
     if (r.ok) {
       analysis::write_series(h5, g, r.series);
       const auto q = analysis::deviator_stress(r.series);
-      const std::vector<std::string> header = {"time_s",     "eps_1",      "eps_r", "eps_v",
-                                               "sigma_1_Pa", "sigma_3_Pa", "q_Pa"};
+      const auto p = analysis::mean_stress(r.series);
+      std::vector<double> i1(p.size());
+      for (std::size_t k = 0; k < p.size(); ++k) i1[k] = 3.0 * p[k];
+      h5.write_series(g, "I1", i1);
+      const ShearDiagnostics& d = r.diagnostics;
+      const std::string dg = g + "/diagnostics";
+      h5.write_series(dg, "coordination", d.coordination);
+      h5.write_series(dg, "bonds_intact", d.bonds_intact);
+      h5.write_series(dg, "bonds_broken", d.bonds_broken);
+      h5.write_series(dg, "unbalanced_force_ratio", d.unbalanced_force_ratio);
+      h5.write_series(dg, "kinetic_energy", d.kinetic_energy);
+      const std::vector<std::string> header = {"time_s",
+                                               "eps_1",
+                                               "eps_r",
+                                               "eps_v",
+                                               "sigma_1_Pa",
+                                               "sigma_3_Pa",
+                                               "q_Pa",
+                                               "p_Pa",
+                                               "sqrt_J2_Pa",
+                                               "gamma",
+                                               "coordination",
+                                               "bonds_intact",
+                                               "bonds_broken",
+                                               "unbalanced_force_ratio",
+                                               "kinetic_energy_J"};
       io::write_text_atomic(
           dir + "/" + g.substr(7) + ".csv",
           "# demcal triaxial " + scene.name + ", sigma_3 " + std::to_string(s.sigma_3) +
               " Pa; compression positive, engineering strain from the "
               "consolidated state\n" +
-              io::to_csv(header, {r.series.time, r.series.eps_1, r.series.eps_r, r.series.eps_v,
-                                  r.series.sigma_1, r.series.sigma_3, q}));
+              io::to_csv(header,
+                         {r.series.time, r.series.eps_1, r.series.eps_r, r.series.eps_v,
+                          r.series.sigma_1, r.series.sigma_3, q, p, analysis::sqrt_j2(r.series),
+                          analysis::shear_strain_gamma(r.series), d.coordination, d.bonds_intact,
+                          d.bonds_broken, d.unbalanced_force_ratio, d.kinetic_energy}));
     }
   }
   h5.commit();

@@ -6,6 +6,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "demcal/exp/scene.hpp"
 #include "demcal/exp/triaxial_series.hpp"
@@ -36,11 +37,22 @@ struct TriaxialSummary {
   bool peak_found = false;
 };
 
+// Engine state sampled with the series (same length): what a DEM user checks beside the
+// stresses and strains.
+struct ShearDiagnostics {
+  std::vector<double> coordination;  // mean ball-ball contacts per ball
+  std::vector<double> bonds_intact;
+  std::vector<double> bonds_broken;  // cumulative
+  std::vector<double> unbalanced_force_ratio;
+  std::vector<double> kinetic_energy;  // J
+};
+
 struct TriaxialResult {
   bool ok = false;
   std::string failure;  // why the run stopped, when !ok (a DemError message)
   TriaxialSummary summary;
   TriaxialSeries series;
+  ShearDiagnostics diagnostics;
 };
 
 // A generated, equilibrated specimen before bonds and consolidation; reusable by every test
