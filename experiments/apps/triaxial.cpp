@@ -24,14 +24,14 @@ int usage(const std::string& why) {
   std::cerr << "triaxial: " << why << "\n"
             << "usage: triaxial --scene FILE [--confining P]... [--fidelity "
                "ci|fast|standard|high|full] [--seed N] [--out DIR] [--cycles] "
-               "[--stop-after-peak] [--quiet]\n";
+               "[--stop-after-peak] [--emit-target FILE.yaml] [--quiet]\n";
   return 2;
 }
 }  // namespace
 
 int main(int argc, char** argv) {
   std::cout << io::version_line("triaxial") << std::endl;
-  std::string scene_file, out_dir, fidelity;
+  std::string scene_file, out_dir, fidelity, emit_target;
   std::vector<double> pressures;
   long seed = -1;
   bool cycles = false, stop_after_peak = false, quiet = false;
@@ -50,6 +50,8 @@ int main(int argc, char** argv) {
         fidelity = value("--fidelity");
       else if (a == "--seed")
         seed = std::stol(value("--seed"));
+      else if (a == "--emit-target")
+        emit_target = value("--emit-target");
       else if (a == "--cycles")
         cycles = true;
       else if (a == "--stop-after-peak")
@@ -112,6 +114,15 @@ int main(int argc, char** argv) {
       std::cout << "wrote " << out_dir << "/results.h5\n";
     } catch (const std::exception& e) {
       std::cerr << "triaxial: cannot write results: " << e.what() << "\n";
+      return 2;
+    }
+  }
+  if (!emit_target.empty()) {
+    try {
+      exp::write_synthetic_target(emit_target, scene, results);
+      std::cout << "wrote synthetic target " << emit_target << "\n";
+    } catch (const std::exception& e) {
+      std::cerr << "triaxial: cannot write the target: " << e.what() << "\n";
       return 2;
     }
   }

@@ -4,9 +4,11 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <sstream>
 
 #include "demcal/exp/analysis/elastic_moduli.hpp"
+#include "demcal/exp/analysis/envelope.hpp"
 #include "demcal/exp/analysis/stress_strain.hpp"
 #include "demcal/exp/analysis/triaxial_series_io.hpp"
 #include "demcal/io/atomic_file.hpp"
@@ -106,6 +108,72 @@ void write_triaxial_results(const std::string& dir, const Scene& scene,
     }
   }
   h5.commit();
+}
+
+void write_synthetic_target(const std::string& yaml_file, const Scene& scene,
+                            const std::vector<TriaxialResult>& results) {
+  namespace fs = std::filesystem;
+  const fs::path file(yaml_file);
+  const std::string stem = file.stem().string();
+  const fs::path dir = file.parent_path().empty() ? fs::path(".") : file.parent_path();
+  io::ensure_directory(dir.string());
+  std::vector<double> s3, s1;
+  for (const TriaxialResult& r : results)
+    if (r.ok) {
+      s3.push_back(r.summary.sigma_3);
+      s1.push_back(r.summary.sigma_3 + r.summary.q_f);
+    }
+  std::ostringstream y;
+  y.precision(9);
+  const std::string src = "synthetic: triaxial --emit-target from scene " + scene.name +
+                          ", fidelity " + scene.specimen.fidelity.name + ", seed " +
+                          std::to_string(scene.numerics.seed);
+  y << "# Synthetic target made by the engine from known parameters (the scene below), for\n"
+    << "# twin experiments. Uncertainties: 3 % of q_f, 0.005 strain, 10 % of G.\n"
+    << "name: " << stem << "\n"
+    << "description: \"" << src << "\"\n"
+    << "source: \"" << src << "\"\n";
+  if (s3.size() >= 2) {
+    const analysis::Envelope env = analysis::fit_envelope(s3, s1);
+    y << "envelope:\n"
+      << "  phi: {value: " << env.phi_mc * 180.0 / 3.141592653589793
+      << " deg, uncertainty: 0.5 deg, kind: measured, source: \"" << src << "\"}\n"
+      << "  c: {value: " << env.c_mc << " Pa, uncertainty: 0.01 MPa, kind: measured, source: \""
+      << src << "\"}\n";
+  }
+  y << "tests:\n";
+  for (const TriaxialResult& r : results) {
+    if (!r.ok) continue;
+    const TriaxialSummary& s = r.summary;
+    const std::string csv = stem + "_" + test_group(s.sigma_3).substr(7) + ".csv";
+    y << "  - sigma_3: " << s.sigma_3 << " Pa\n"
+      << "    q_f: {value: " << s.q_f << " Pa, uncertainty: " << 0.03 * s.q_f
+      << " Pa, kind: measured, source: \"" << src << "\"}\n"
+      << "    eps_1_f: {value: " << s.eps_1_f << ", uncertainty: 0.005, kind: measured, source: \""
+      << src << "\"}\n"
+      << "    eps_v_end: {value: " << s.eps_v_end
+      << ", uncertainty: 0.005, kind: measured, source: \"" << src << "\"}\n";
+    const double g = mean_loop_g(r);
+    if (std::isfinite(g))
+      y << "    G: {value: " << g << " Pa, uncertainty: " << 0.1 * g
+        << " Pa, kind: measured, source: \"" << src << "\"}\n";
+    y << "    curve: {file: " << csv << ", q_uncertainty: " << 0.03 * s.q_f << " Pa}\n";
+    // The loading path only, with strictly increasing eps_1.
+    std::vector<double> e1, q, ev;
+    const auto qs = analysis::deviator_stress(r.series);
+    std::size_t loop = 0;
+    for (std::size_t k = 0; k < r.series.size(); ++k) {
+      while (loop < r.series.loops.size() && k >= r.series.loops[loop].reload_end) ++loop;
+      if (loop < r.series.loops.size() && k >= r.series.loops[loop].unload_begin) continue;
+      if (!e1.empty() && !(r.series.eps_1[k] > e1.back())) continue;
+      e1.push_back(r.series.eps_1[k]);
+      q.push_back(qs[k]);
+      ev.push_back(r.series.eps_v[k]);
+    }
+    io::write_text_atomic((dir / csv).string(),
+                          "# " + src + "\n" + io::to_csv({"eps_1", "q_Pa", "eps_v"}, {e1, q, ev}));
+  }
+  io::write_text_atomic(yaml_file, y.str());
 }
 
 std::string summary_table(const std::vector<TriaxialResult>& results) {

@@ -18,6 +18,13 @@ void write_triaxial_results(const std::string& dir, const Scene& scene,
                             const std::vector<TriaxialResult>& results,
                             const io::Provenance& provenance);
 
+// Writes a synthetic calibration target (configs/targets format) made from these results:
+// the fitted envelope, q_f, eps_1 at failure, eps_v at the end and loop G per test, and the
+// whole loading curve of each test as a CSV beside the YAML (loops left out). For twin
+// experiments: a calibration must recover the scene parameters that made it.
+void write_synthetic_target(const std::string& yaml_file, const Scene& scene,
+                            const std::vector<TriaxialResult>& results);
+
 // The summary table (sigma_3, q_f, eps_1 at peak, eps_v at end, G where cycles ran, wall
 // time, balls, steps) as text.
 std::string summary_table(const std::vector<TriaxialResult>& results);
