@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -173,6 +174,20 @@ double cap_bytes(const std::vector<T>& v) {
   return static_cast<double>(v.capacity() * sizeof(T));
 }
 
+// Contact-slot arrays by capacity; a template so it follows the layout the engine has (torques
+// as two arrays or one interleaved array, optional per-slot dashpot coefficients).
+template <class Contacts>
+double slot_bytes(const Contacts& C) {
+  double b = cap_bytes(C.i) + cap_bytes(C.j) + cap_bytes(C.shear) + cap_bytes(C.bonded) +
+             cap_bytes(C.bond_fn) + cap_bytes(C.bond_fs) + cap_bytes(C.bond_mt) +
+             cap_bytes(C.bond_mb) + cap_bytes(C.force) + cap_bytes(C.fn) + cap_bytes(C.broke) +
+             cap_bytes(C.adj_start) + cap_bytes(C.adj);
+  if constexpr (requires { C.torque_i; }) b += cap_bytes(C.torque_i) + cap_bytes(C.torque_j);
+  if constexpr (requires { C.torque; }) b += cap_bytes(C.torque);
+  if constexpr (requires { C.damp_n; }) b += cap_bytes(C.damp_n) + cap_bytes(C.damp_s);
+  return b;
+}
+
 Memory memory_per_ball(const dem::World& w) {
   const dem::Bodies& B = w.bodies;
   const dem::BallContacts& C = w.contacts();
@@ -180,11 +195,7 @@ Memory memory_per_ball(const dem::World& w) {
                   cap_bytes(B.torque) + cap_bytes(B.radius) + cap_bytes(B.density) +
                   cap_bytes(B.mass) + cap_bytes(B.inv_mass) + cap_bytes(B.inv_inertia) +
                   cap_bytes(B.flags);
-  double slots = cap_bytes(C.i) + cap_bytes(C.j) + cap_bytes(C.shear) + cap_bytes(C.bonded) +
-                 cap_bytes(C.bond_fn) + cap_bytes(C.bond_fs) + cap_bytes(C.bond_mt) +
-                 cap_bytes(C.bond_mb) + cap_bytes(C.force) + cap_bytes(C.torque_i) +
-                 cap_bytes(C.torque_j) + cap_bytes(C.fn) + cap_bytes(C.broke) +
-                 cap_bytes(C.adj_start) + cap_bytes(C.adj);
+  double slots = slot_bytes(C);
   const double n = static_cast<double>(B.size());
   const double n_walls = static_cast<double>(w.planes.size() + (w.cylinder ? 1 : 0));
   const double wall_hist = n_walls * n * sizeof(dem::Vec3);
@@ -214,10 +225,26 @@ struct Run {
   long rebuilds = 0;                                   // in the timed phase
   double top_stress_mean = 0.0, top_stress_end = 0.0;  // Pa
   double kinetic = 0.0;                                // J, after the timed phase
-  double cpu_s = 0.0;  // process CPU time (user + sys) of the timed phase, all threads
-  double load1 = 0.0;  // 1-minute load average when the run started (other work on the host)
+  double cpu_s = 0.0;      // process CPU time (user + sys) of the timed phase, all threads
+  double load1 = 0.0;      // 1-minute load average when the run started (other work on the host)
+  std::uint64_t hash = 0;  // state_hash after the timed phase
   Memory mem;
 };
+
+// FNV-1a over the bits of positions, velocities and spins: equal hashes mean bitwise equal
+// states (to compare thread counts or engine variants).
+std::uint64_t state_hash(const dem::Bodies& B) {
+  std::uint64_t h = 1469598103934665603ULL;
+  auto mix = [&](const std::vector<dem::Vec3>& v) {
+    const auto* p = reinterpret_cast<const unsigned char*>(v.data());
+    for (std::size_t k = 0; k < v.size() * sizeof(dem::Vec3); ++k)
+      h = (h ^ p[k]) * 1099511628211ULL;
+  };
+  mix(B.pos);
+  mix(B.vel);
+  mix(B.omega);
+  return h;
+}
 
 double process_cpu_s() {
   rusage u{};
@@ -281,6 +308,7 @@ Run run_case(const Packing& packing, const std::string& tag, Model model, int th
   r.top_stress_end = w.planes[bench::kTopPlane].stress;
   r.kinetic = w.energies().kinetic;
   r.mem = memory_per_ball(w);
+  r.hash = state_hash(w.bodies);
   return r;
 }
 
@@ -344,11 +372,12 @@ int main(int argc, char** argv) {
                 "RUN pack=%s N=%zu model=%s threads=%d rep=%d steps=%ld wall_s=%.4f "
                 "bsps=%.4e slots_per_ball=%.3f Z_start=%.4f Z_end=%.4f wall_contacts_per_ball=%.3f "
                 "bonds=%ld broken=%ld rebuilds=%ld top_stress_mean_Pa=%.6e "
-                "top_stress_end_Pa=%.6e KE_J=%.6e bytes_per_ball=%.0f cpu_s=%.4f load1=%.2f\n",
+                "top_stress_end_Pa=%.6e KE_J=%.6e bytes_per_ball=%.0f cpu_s=%.4f load1=%.2f "
+                "state=%016llx\n",
                 r.pack.c_str(), r.n, bench::model_name(r.model), r.threads, r.rep, r.steps,
                 r.wall_s, r.bsps, r.slots_per_ball, r.z_start, r.z_end, r.wall_contacts_per_ball,
                 r.bonds, r.bonds_broken, r.rebuilds, r.top_stress_mean, r.top_stress_end, r.kinetic,
-                r.mem.estimate, r.cpu_s, r.load1);
+                r.mem.estimate, r.cpu_s, r.load1, static_cast<unsigned long long>(r.hash));
             std::fflush(stdout);
             runs.push_back(r);
           }
