@@ -1,18 +1,9 @@
 # Parameter spaces, targets, the objective, Ceres and NLopt drivers, the calibrate program.
-# The DEM model needs the triaxial protocol of demcal_experiments; until that library carries
-# it, a stub that says so is built instead (the fake model and all tests work either way).
-get_target_property(_demcal_exp_sources demcal_experiments SOURCES)
-if("src/triaxial.cpp" IN_LIST _demcal_exp_sources)
-  set(_demcal_dem_model src/dem_model.cpp)
-else()
-  set(_demcal_dem_model src/dem_model_unavailable.cpp)
-endif()
-
 add_library(demcal_calibrate
   src/calibration.cpp
   src/calibration_config.cpp
   src/ceres_stage.cpp
-  ${_demcal_dem_model}
+  src/dem_model.cpp
   src/evaluation_log.cpp
   src/fake_model.cpp
   src/jacobian.cpp
@@ -25,6 +16,9 @@ add_library(demcal_calibrate
   src/target.cpp
 )
 target_include_directories(demcal_calibrate PUBLIC include)
+# GCC 12 reports -Wmaybe-uninitialized inside its own AVX-512 intrinsics (avx512fintrin.h)
+# when Eigen's eigen-solver is compiled with -march=native: a known false positive, not ours.
+set_source_files_properties(src/calibration.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
 target_link_libraries(demcal_calibrate PUBLIC demcal_experiments Ceres::ceres NLopt::nlopt
                       PRIVATE Eigen3::Eigen demcal_warnings)
 target_compile_definitions(demcal_calibrate PRIVATE
