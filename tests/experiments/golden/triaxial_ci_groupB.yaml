@@ -4,9 +4,9 @@
 build: "gcc 12.2.0, NDEBUG, FMA, AVX2, AVX512F, glibc 2.36, AMD EPYC"
 balls: 567
 bonds_installed: 1771
-steps: 12759
+steps: 11937
 loops: 2
-q_f: 1836938.6456190131          # Pa
-eps_v_end: -0.016941709290368978
-sigma_3_final: 801899.70446428622  # Pa, last shearing sample
-G_mean: 52322721.379881471       # Pa, mean over the loops
+q_f: 1839756.4366331894          # Pa
+eps_v_end: -0.017315032414048248
+sigma_3_final: 800356.82503410836  # Pa, last shearing sample
+G_mean: 514813762.36192006       # Pa, mean over the loops
