@@ -1,6 +1,6 @@
-# The default calibration of `calibrate --target weng2013_groupB`: the four micro-parameters
-# the paper varies (particle E*, mu, bond E*, porosity) fitted to the group-B target (q_f at
-# five pressures, strain at failure and dilation at 0.8 MPa, G(p)), Ceres LM from Table 1.
+# The default calibration of `calibrate --target weng2013_groupB`: mu and bond E* fitted to
+# the group-B envelope (q_f at five pressures) and strain at failure, Ceres LM from Table 1;
+# the second seed gives the seed-to-seed spread of the fitted macro values.
 name: weng2013_groupB
 scene: scenes/weng2013_groupB.yaml
 target: weng2013_groupB
@@ -13,12 +13,18 @@ fixed:
   specimen.generation_friction: "0.01"
 parameters:
   - {path: materials.ball_ball.friction, name: mu, lower: 0.1, upper: 1.0, start: 0.5, scale: linear}
-  - {path: materials.ball_ball.effective_modulus, name: E_star, lower: 50 MPa, upper: 800 MPa,
-     start: 200 MPa, scale: log}
   - {path: materials.ball_ball.bond.effective_modulus, name: bond_E_star, lower: 0.05 MPa,
      upper: 5 MPa, start: 0.35 MPa, scale: log}
-  - {path: specimen.porosity, name: porosity, lower: 0.15, upper: 0.30, start: 0.20, scale: linear}
-weights: {q_f: 1, eps_1_f: 0.5, eps_v_end: 0.5, G: 1, phi: 0, c: 0}
+# The envelope (q_f at five pressures) and the strain at failure. G is not fitted at ci
+# fidelity: the loop G there moved tenfold with the loop amplitude and scatters by tens of
+# percent between seeds (measured), so it is reported beside its target, not fitted. Measured
+# alternatives within the 15-minute budget: E* and porosity free too with G weighted 1, Ceres
+# stalled at objective 500; E* free with G and eps_1_f weighted 0.2, at 34. Free them at a
+# higher fidelity (entries below).
+#  - {path: materials.ball_ball.effective_modulus, name: E_star, lower: 50 MPa, upper: 800 MPa,
+#     start: 200 MPa, scale: log}
+#  - {path: specimen.porosity, name: porosity, lower: 0.15, upper: 0.30, start: 0.20}
+weights: {q_f: 1, eps_1_f: 0.2, eps_v_end: 0, G: 0, phi: 0, c: 0}
 optimizer:
   method: ceres
   global_stage: none
