@@ -56,7 +56,8 @@ const char* kUsage =
     "Defaults: the 5,000-ball peers' packing and the 20,000-ball packing in " DEMCAL_BENCH_DATA_DIR
     ",\n"
     "both models, 1 and 2 threads, 3 repetitions (median reported), 1000 warm-up steps,\n"
-    "20000 timed steps below 10,000 balls, 5000 above. --quick: 1 repetition, 50 + 200 steps.\n";
+    "20000 timed steps below 10,000 balls, 5000 above. --quick: 5k only (unless --pack),\n1 "
+    "repetition, 20 + 100 steps.\n";
 
 std::vector<std::string> split(const std::string& s) {
   std::vector<std::string> out;
@@ -129,14 +130,14 @@ Options parse(int argc, char** argv) {
     }
   }
   if (o.packs.empty()) {
-    o.packs = {std::string(DEMCAL_BENCH_DATA_DIR) + "/pack5k.txt",
-               std::string(DEMCAL_BENCH_DATA_DIR) + "/pack20k.txt"};
+    o.packs = {std::string(DEMCAL_BENCH_DATA_DIR) + "/pack5k.txt"};
+    if (!quick) o.packs.push_back(std::string(DEMCAL_BENCH_DATA_DIR) + "/pack20k.txt");
   }
   if (quick) {
     o.reps = 1;
-    o.warmup = 50;
-    o.steps = 200;
-    o.sample_every = 100;
+    o.warmup = 20;
+    o.steps = 100;
+    o.sample_every = 50;
   }
   return o;
 }

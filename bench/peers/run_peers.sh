@@ -17,6 +17,7 @@
 set -u
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
+cmdline="$0 $*"
 install=0; sizes="5k 20k"; reps=3; cores="1 2"; engines="demcal lammps liggghts"
 out="$root/build/bench/peers"; quick=0
 while [ $# -gt 0 ]; do
@@ -59,7 +60,8 @@ MPIRUN="mpirun --allow-run-as-root --bind-to core --oversubscribe"
   echo "dem_bench $("$DEM_BENCH" --help >/dev/null 2>&1 && "$DEM_BENCH" --quick --pack "$root/bench/data/pack5k.txt" --models linear --threads 1 2>/dev/null | head -1)"
   command -v lmp >/dev/null && echo "lammps $(dpkg-query -W -f='${Version}' lammps 2>/dev/null)"
   command -v liggghts >/dev/null && echo "liggghts $(dpkg-query -W -f='${Version}' liggghts 2>/dev/null)"
-  echo "command $0 $*"
+  echo "command $cmdline"
+  echo "OMP_WAIT_POLICY ${OMP_WAIT_POLICY:-unset (libgomp default)}"
 } > "$out/machine.txt"
 
 for tag in $sizes; do

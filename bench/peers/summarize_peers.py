@@ -93,7 +93,7 @@ def main():
             '%.0f %%' % (100 * statistics.median(cpu)) if cpu else '-', stress / 1e3, dev,
             '%.2f' % rs[-1]['z'] if rs[-1]['z'] is not None else '-',
             '%.4g' % rs[-1]['ke'] if rs[-1]['ke'] is not None else '-'))
-    for tag in sorted({k[0] for k in runs}):
+    for tag in sorted({k[0] for k in runs}, key=lambda t: runs[(t,) + next(k[1:] for k in runs if k[0] == t)][0]['n']):
         for np_ in sorted({k[1] for k in runs}):
             d1, d2 = runs.get((tag, 1, 'demcal')), runs.get((tag, 2, 'demcal'))
             if np_ == 2 and d1 and d2:
