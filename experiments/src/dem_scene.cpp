@@ -11,6 +11,7 @@
 #include <random>
 #include <stdexcept>
 
+#include "demcal/exp/contact_law_config.hpp"
 #include "demcal/io/config_node.hpp"
 
 namespace demcal::exp {
@@ -116,37 +117,6 @@ dem::Vec3 quantity_vector_or_zero(const ConfigNode& n, const std::string& key, D
 }
 
 // A linear law: {effective_modulus, kappa} or {kn, ks}; friction; optional dashpot ratios.
-dem::LinearLaw parse_linear(const ConfigNode& n) {
-  dem::LinearLaw law;
-  if (n.has("kn") || n.has("ks")) {
-    law.direct_stiffness = true;
-    law.kn_direct = n.quantity("kn", Dim::Stiffness, Range::positive());
-    law.ks_direct = n.quantity("ks", Dim::Stiffness, Range::non_negative());
-    if (n.has("effective_modulus"))
-      n.diagnostics().error(n.path_of("effective_modulus"),
-                            "give either kn and ks or effective_modulus and kappa, not both");
-  } else {
-    law.effective_modulus = n.quantity("effective_modulus", Dim::Pressure, Range::positive());
-    law.kappa = n.number_or("kappa", 1.0, Range::positive());
-  }
-  law.friction = n.number("friction", Range::non_negative());
-  law.beta_n = n.number_or("normal_damping", 0.0, Range::closed(0.0, 0.999));
-  law.beta_s = n.number_or("shear_damping", 0.0, Range::closed(0.0, 0.999));
-  return law;
-}
-
-dem::ParallelBondLaw parse_bond(const ConfigNode& b) {
-  dem::ParallelBondLaw bond;
-  bond.effective_modulus = b.quantity("effective_modulus", Dim::Pressure, Range::positive());
-  bond.kappa = b.number_or("kappa", 1.0, Range::positive());
-  bond.tensile_strength = b.quantity("tensile_strength", Dim::Pressure, Range::positive());
-  bond.cohesion = b.quantity("cohesion", Dim::Pressure, Range::positive());
-  bond.friction_angle = b.quantity_or("friction_angle", Dim::Angle, 0.0,
-                                      Range{0.0, std::numbers::pi / 2, false, true});
-  bond.radius_multiplier = b.number_or("radius_multiplier", 1.0, Range{0.0, 1.0, true, false});
-  bond.moment_factor = b.number_or("moment_factor", 1.0, Range::closed(0.0, 1.0));
-  return bond;
-}
 
 dem::Servo parse_servo(const ConfigNode& s) {
   dem::Servo servo;
@@ -261,21 +231,21 @@ DemScene parse_dem_scene(const YAML::Node& document, const std::string& source_n
   const ConfigNode contacts = root.child("contacts");
   const ConfigNode bb = contacts.child("ball_ball");
   const std::string model = bb.choice("model", {"linear", "linear_pbond"});
-  s.ball_ball = parse_linear(bb);
+  s.ball_ball = exp::parse_linear_law(bb);
   if (model == "linear_pbond")
-    s.bond = parse_bond(bb.child("bond"));
+    s.bond = exp::parse_bond_law(bb.child("bond"));
   else if (bb.has("bond"))
     bb.diagnostics().error(bb.path_of("bond"), "a bond needs model: linear_pbond");
   std::optional<dem::LinearLaw> ball_wall;
   if (const auto bw = contacts.optional_child("ball_wall")) {
     bw->choice("model", {"linear"});
-    ball_wall = parse_linear(*bw);
+    ball_wall = exp::parse_linear_law(*bw);
   }
   // A wall's law: its own `contact`, else contacts.ball_wall.
   auto wall_law = [&](const ConfigNode& w) {
     if (const auto c = w.optional_child("contact")) {
       c->choice("model", {"linear"});
-      return parse_linear(*c);
+      return exp::parse_linear_law(*c);
     }
     if (!ball_wall)
       w.diagnostics().error(w.path(), "no contact law: give contact here or contacts.ball_wall");

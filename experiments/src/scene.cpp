@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <numbers>
 
+#include "demcal/exp/contact_law_config.hpp"
 #include "demcal/io/config_node.hpp"
 #include "demcal/io/units.hpp"
 #include "demcal/io/yaml_path.hpp"
@@ -33,22 +34,6 @@ const std::vector<Fidelity>& levels() {
       {"full", 0.305, 0.61, 4.7e-3, 51.2e-3, 1e-3, 1.0},  // ~ 197,000 balls (paper: 194,232)
   };
   return table;
-}
-
-dem::LinearLaw parse_linear(const io::ConfigNode& n) {
-  dem::LinearLaw law;
-  if (n.has("kn")) {
-    law.direct_stiffness = true;
-    law.kn_direct = n.quantity("kn", Dim::Stiffness, Range::positive());
-    law.ks_direct = n.quantity("ks", Dim::Stiffness, Range::non_negative());
-  } else {
-    law.effective_modulus = n.quantity("effective_modulus", Dim::Pressure, Range::positive());
-    law.kappa = n.number_or("kappa", 1.0, Range::positive());
-  }
-  law.friction = n.number("friction", Range::non_negative());
-  law.beta_n = n.number_or("normal_damping", 0.0, Range::closed(0.0, 0.999));
-  law.beta_s = n.number_or("shear_damping", 0.0, Range::closed(0.0, 0.999));
-  return law;
 }
 
 Grading parse_grading(const io::ConfigNode& g) {
@@ -118,25 +103,16 @@ Scene parse_scene(const YAML::Node& document, const std::string& source_name,
   s.materials.density = m.quantity("density", Dim::Density, Range::positive());
   const io::ConfigNode bb = m.child("ball_ball");
   const std::string model = bb.choice("model", {"linear", "linear_pbond"});
-  s.materials.ball_ball = parse_linear(bb);
+  s.materials.ball_ball = parse_linear_law(bb);
   s.materials.bonded = model == "linear_pbond";
   if (s.materials.bonded) {
     const io::ConfigNode b = bb.child("bond");
-    s.materials.bond.effective_modulus =
-        b.quantity("effective_modulus", Dim::Pressure, Range::positive());
-    s.materials.bond.kappa = b.number_or("kappa", 1.0, Range::positive());
-    s.materials.bond.tensile_strength =
-        b.quantity("tensile_strength", Dim::Pressure, Range::positive());
-    s.materials.bond.cohesion = b.quantity("cohesion", Dim::Pressure, Range::positive());
-    s.materials.bond.friction_angle = b.quantity_or("friction_angle", Dim::Angle, 0.0,
-                                                    Range{0.0, std::numbers::pi / 2, false, true});
-    s.materials.bond.radius_multiplier =
-        b.number_or("radius_multiplier", 1.0, Range{0.0, 1.0, true, false});
+    s.materials.bond = parse_bond_law(b);
     s.materials.bond_gap = b.quantity("gap", Dim::Length, Range::non_negative());
   } else if (bb.has("bond")) {
     bb.diagnostics().error(bb.path_of("bond"), "a bond needs model: linear_pbond");
   }
-  s.materials.ball_facet = parse_linear(m.child("ball_facet"));
+  s.materials.ball_facet = parse_linear_law(m.child("ball_facet"));
 
   const io::ConfigNode sp = root.child("specimen");
   s.specimen.grading_name = sp.string("grading");
