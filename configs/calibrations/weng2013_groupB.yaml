@@ -29,10 +29,10 @@ optimizer:
   method: ceres
   global_stage: none
   fd_step: 0.05          # unit-cube units: well above the seed noise of q_f at ci fidelity
-  max_iterations: 15
+  max_iterations: 8
   function_tolerance: 1.0e-4
   parameter_tolerance: 1.0e-3
 penalty: 1000
 budget:
   evaluations: 120
-  wall_time: 15 min
+  wall_time: 12 min

@@ -77,8 +77,9 @@ void BallContacts::rebuild(const std::vector<std::uint64_t>& pairs, std::size_t 
     bond_mb.swap(next.bond_mb);
   }
   resize_all(n, force);
-  resize_all(n, torque_i);
-  resize_all(n, torque_j);
+  resize_all(2 * n, torque);
+  resize_all(n, damp_n);
+  resize_all(n, damp_s);
   resize_all(n, fn);
   resize_all(n, broke);
 

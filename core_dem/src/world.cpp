@@ -86,7 +86,11 @@ void World::step(long n) {
 template <bool Bonds, bool Rotation>
 void World::step_impl(long n) {
   for (long s = 0; s < n; ++s) {
-    if (stale_ || 2.0 * max_disp_ > skin_) rebuild();
+    if (stale_ || 2.0 * max_disp_ > skin_) {
+      rebuild();
+    } else if (2.0 * (max_disp_ + wall_list_disp_ + wall_drift_) > skin_) {
+      update_wall_lists();  // the ball-ball slots are still valid; only walls came close
+    }
     ball_ball_forces<Bonds>();
     integrate<Rotation>();
     update_walls();
@@ -108,12 +112,55 @@ void World::rebuild() {
   pos_at_rebuild_ = bodies.pos;
   max_disp_ = 0.0;
   const std::size_t nw = static_cast<std::size_t>(n_walls());
-  wall_shear_.resize(nw);
-  for (auto& v : wall_shear_) v.resize(n);
+  if (nw > 8) throw DemError(DemError::Kind::Setup, "at most 8 walls (7 planes + a cylinder)");
+  if (wall_shear_.size() != n * nw) wall_shear_.assign(n * nw, Vec3{});
+  update_wall_lists();
   wall_partials_.assign(((n + kBlock - 1) / kBlock) * std::max<std::size_t>(nw, 1), WallPartial{});
   ++rebuilds_;
   stale_ = false;
   update_timestep();
+  update_slot_damping();
+}
+
+void World::update_wall_lists() {
+  const std::size_t n = bodies.size();
+  const std::size_t nw = static_cast<std::size_t>(n_walls());
+  wall_near_.assign(n, 0);
+  wall_at_rebuild_.assign(nw, 0.0);
+  for (std::size_t k = 0; k < planes.size(); ++k)
+    wall_at_rebuild_[k] = dot(planes[k].point, planes[k].normal);
+  if (cylinder) wall_at_rebuild_[nw - 1] = cylinder->radius;
+  wall_drift_ = 0.0;
+  wall_list_disp_ = max_disp_;  // bodies have moved at most this since the positions used
+  for (std::size_t b = 0; b < n; ++b) {
+    const Vec3 x = bodies.pos[b];
+    const double reach = bodies.radius[b] + skin_;
+    std::uint8_t near = 0;
+    for (std::size_t k = 0; k < planes.size(); ++k)
+      if (dot(x - planes[k].point, planes[k].normal) < reach) near |= std::uint8_t(1u << k);
+    if (cylinder) {
+      const double dx = x.x - cylinder->cx, dy = x.y - cylinder->cy;
+      if (cylinder->radius - std::sqrt(dx * dx + dy * dy) < reach)
+        near |= std::uint8_t(1u << (nw - 1));
+    }
+    for (std::size_t k = 0; k < nw; ++k)
+      if (!(near >> k & 1u)) wall_shear_[b * nw + k] = Vec3{};
+    wall_near_[b] = near;
+  }
+}
+
+// Dashpot coefficients per slot, after update_timestep (density scaling sets inv_mass).
+void World::update_slot_damping() {
+  {
+    const bool dn = ball_law.beta_n > 0.0, ds = ball_law.beta_s > 0.0;
+    for (std::size_t c = 0; c < contacts_.size(); ++c) {
+      const std::uint32_t i = contacts_.i[c], j = contacts_.j[c];
+      const Springs sp = ball_ball_springs(ball_law, bodies.radius[i], bodies.radius[j]);
+      const double m_c = 1.0 / (bodies.inv_mass[i] + bodies.inv_mass[j]);
+      contacts_.damp_n[c] = dn ? 2.0 * ball_law.beta_n * std::sqrt(m_c * sp.kn) : 0.0;
+      contacts_.damp_s[c] = ds ? 2.0 * ball_law.beta_s * std::sqrt(m_c * sp.ks) : 0.0;
+    }
+  }
 }
 
 void World::update_timestep() {
@@ -204,7 +251,6 @@ void World::ball_ball_forces() {
   const Vec3* vel = bodies.vel.data();
   const Vec3* omg = bodies.omega.data();
   const double* rad = bodies.radius.data();
-  const double* inv_m = bodies.inv_mass.data();
   BallContacts& C = contacts_;
   const double max_frac = settings.max_overlap_fraction;
   long bad = std::numeric_limits<long>::max();
@@ -220,13 +266,17 @@ void World::ball_ball_forces() {
     const double rsum = ri + rj;
     bool bonded = false;
     if constexpr (Bonds) bonded = C.bonded[c] != 0;
-    C.broke[c] = 0;
+    if constexpr (Bonds) C.broke[c] = 0;
     if (!bonded && dist2 >= rsum * rsum) {
-      C.shear[c] = Vec3{};
-      C.force[c] = Vec3{};
-      C.torque_i[c] = Vec3{};
-      C.torque_j[c] = Vec3{};
-      C.fn[c] = 0.0;
+      // Outputs are already zero when the slot was apart last step too (fn > 0 whenever it
+      // touched; a bond that held it wrote force or torque, so Bonds clears always).
+      if (Bonds || C.fn[c] != 0.0) {
+        C.shear[c] = Vec3{};
+        C.force[c] = Vec3{};
+        C.torque[2 * c] = Vec3{};
+        C.torque[2 * c + 1] = Vec3{};
+        C.fn[c] = 0.0;
+      }
       continue;
     }
     const double dist = std::sqrt(dist2);
@@ -246,8 +296,7 @@ void World::ball_ball_forces() {
       const Springs s = ball_ball_springs(law, ri, rj);
       fn_lin = s.kn * overlap;
       double fn_tot = fn_lin;
-      const double m_c = (dashpot_n || dashpot_s) ? 1.0 / (inv_m[i] + inv_m[j]) : 0.0;
-      if (dashpot_n) fn_tot -= 2.0 * law.beta_n * std::sqrt(m_c * s.kn) * vn;
+      if (dashpot_n) fn_tot -= C.damp_n[c] * vn;
       Vec3 fs = rotate_into_plane(C.shear[c], n, twist);
       fs -= vt * (s.ks * dt);
       const double fs_max = law.friction * fn_lin;
@@ -260,7 +309,7 @@ void World::ball_ball_forces() {
       C.shear[c] = fs;
       // The force on j: repulsion along n, shear opposing the slip of j relative to i.
       f = n * fn_tot + fs;
-      if (dashpot_s && !sliding) f -= vt * (2.0 * law.beta_s * std::sqrt(m_c * s.ks));
+      if (dashpot_s && !sliding) f -= vt * C.damp_s[c];
     } else {
       C.shear[c] = Vec3{};
     }
@@ -298,8 +347,8 @@ void World::ball_ball_forces() {
     }
     const Vec3 nxf = cross(n, f);
     C.force[c] = f;
-    C.torque_i[c] = nxf * (-ai) - moment_j;
-    C.torque_j[c] = nxf * (-aj) + moment_j;
+    C.torque[2 * c] = nxf * (-ai) - moment_j;
+    C.torque[2 * c + 1] = nxf * (-aj) + moment_j;
     C.fn[c] = fn_lin;
   }
   bonds_broken_ += broken;
@@ -345,21 +394,17 @@ void World::integrate() {
       Vec3 f{}, t{};
       for (std::uint32_t e = C.adj_start[b]; e < C.adj_start[b + 1]; ++e) {
         const std::uint32_t a = C.adj[e];
-        const std::uint32_t slot = a >> 1;
-        if (a & 1u) {
-          f += C.force[slot];
-          t += C.torque_j[slot];
-        } else {
-          f -= C.force[slot];
-          t += C.torque_i[slot];
-        }
+        const double side = (a & 1u) ? 1.0 : -1.0;  // force is on j; i gets minus it
+        f += C.force[a >> 1] * side;
+        t += C.torque[a];
       }
       const Vec3 x = B.pos[b];
       const double r = B.radius[b];
       const Vec3 v = B.vel[b];
       const Vec3 w = B.omega[b];
       // Walls: the inward normal n_w, the gap, and the wall's velocity at the contact.
-      for (std::size_t k = 0; k < nw; ++k) {
+      for (unsigned near = wall_near_[b]; near != 0; near &= near - 1) {
+        const std::size_t k = static_cast<std::size_t>(__builtin_ctz(near));
         Vec3 nw_dir;
         double gap;
         double wall_speed;
@@ -374,7 +419,7 @@ void World::integrate() {
           const double rho = std::sqrt(dx * dx + dy * dy);
           gap = cyl->radius - rho - r;
           if (gap >= 0.0) {
-            wall_shear_[k][b] = Vec3{};
+            wall_shear_[b * nw + k] = Vec3{};
             continue;
           }
           nw_dir = rho > 0.0 ? Vec3{-dx / rho, -dy / rho, 0.0} : Vec3{1.0, 0.0, 0.0};
@@ -382,7 +427,7 @@ void World::integrate() {
           law = &cyl->law;
         }
         if (gap >= 0.0) {
-          wall_shear_[k][b] = Vec3{};
+          wall_shear_[b * nw + k] = Vec3{};
           continue;
         }
         const double overlap = -gap;
@@ -394,9 +439,9 @@ void World::integrate() {
         const Vec3 vt = vc - nw_dir * vn;
         const double fn_lin = s.kn * overlap;
         double fn_tot = fn_lin;
-        const double m = 1.0 / B.inv_mass[b];
+        const double m = 1.0 / B.inv_mass[b];  // only for a touching wall
         if (law->beta_n > 0.0) fn_tot -= 2.0 * law->beta_n * std::sqrt(m * s.kn) * vn;
-        Vec3 fs = rotate_into_plane(wall_shear_[k][b], nw_dir, 0.0);
+        Vec3 fs = rotate_into_plane(wall_shear_[b * nw + k], nw_dir, 0.0);
         fs -= vt * (s.ks * dt);
         const double fs_max = law->friction * fn_lin;
         const double fs2 = norm2(fs);
@@ -405,7 +450,7 @@ void World::integrate() {
           fs = fs2 > 0.0 ? fs * (fs_max / std::sqrt(fs2)) : Vec3{};
           sliding = true;
         }
-        wall_shear_[k][b] = fs;
+        wall_shear_[b * nw + k] = fs;
         Vec3 fb = nw_dir * fn_tot + fs;
         if (law->beta_s > 0.0 && !sliding) fb -= vt * (2.0 * law->beta_s * std::sqrt(m * s.ks));
         f += fb;
@@ -497,9 +542,13 @@ void World::update_walls() {
       v = s.target_stress > stress ? s.max_speed : -s.max_speed;
     return std::clamp(v, -s.max_speed, s.max_speed);
   };
-  for (PlaneWall& w : planes) {
+  double drift = 0.0;
+  for (std::size_t k = 0; k < planes.size(); ++k) {
+    PlaneWall& w = planes[k];
     if (w.servo.enabled) w.speed = servo_speed(w.servo, w.stress, plane_area(w), w.stiffness);
     w.point += w.normal * (w.speed * dt_);
+    if (k < wall_at_rebuild_.size())
+      drift = std::max(drift, std::abs(dot(w.point, w.normal) - wall_at_rebuild_[k]));
   }
   if (cylinder) {
     CylinderWall& c = *cylinder;
@@ -508,7 +557,10 @@ void World::update_walls() {
       c.speed = servo_speed(c.servo, c.stress, area, c.stiffness);
     }
     c.radius -= c.speed * dt_;
+    if (!wall_at_rebuild_.empty())
+      drift = std::max(drift, std::abs(c.radius - wall_at_rebuild_.back()));
   }
+  wall_drift_ = drift;
 }
 
 long World::install_bonds(double bond_gap) {
@@ -523,6 +575,7 @@ long World::install_bonds(double bond_gap) {
     contacts_.rebuild(pairs_, bodies.size());
     pos_at_rebuild_ = bodies.pos;
     max_disp_ = 0.0;
+    update_wall_lists();
   }
   long added = 0;
   for (std::size_t c = 0; c < contacts_.size(); ++c) {
@@ -539,6 +592,7 @@ long World::install_bonds(double bond_gap) {
     }
   }
   update_timestep();
+  update_slot_damping();
   return added;
 }
 
@@ -614,7 +668,9 @@ Energies World::energies() const {
       if (gap < 0.0) {
         const Springs s = ball_wall_springs(planes[k].law, r);
         e.strain += 0.5 * s.kn * gap * gap;
-        if (k < wall_shear_.size() && s.ks > 0.0) e.strain += 0.5 * norm2(wall_shear_[k][b]) / s.ks;
+        const std::size_t nw = static_cast<std::size_t>(n_walls());
+        if ((b + 1) * nw <= wall_shear_.size() && s.ks > 0.0)
+          e.strain += 0.5 * norm2(wall_shear_[b * nw + k]) / s.ks;
       }
     }
     if (cylinder) {

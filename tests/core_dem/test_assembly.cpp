@@ -40,13 +40,16 @@ TEST(Assembly, FrictionlessUndampedConservesEnergy) {
   w.step(1);
   const Energies e0 = w.energies();
   const double total0 = e0.kinetic + e0.strain;
-  double worst = 0.0;
+  double worst = 0.0, kinetic_max = 0.0;
   for (int k = 0; k < 100; ++k) {
     w.step(1000);
     const Energies e = w.energies();
     worst = std::max(worst, std::abs(e.kinetic + e.strain - total0) / total0);
+    kinetic_max = std::max(kinetic_max, e.kinetic);
   }
-  EXPECT_GT(w.energies().kinetic, 0.1 * total0);  // the assembly really moves
+  // The assembly really moves (the largest kinetic share, not the last: the trajectory is
+  // chaotic, and builds with and without FMA end in different states).
+  EXPECT_GT(kinetic_max, 0.1 * total0);
   EXPECT_LT(worst, 5e-3);
 }
 

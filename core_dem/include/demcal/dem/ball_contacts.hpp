@@ -21,9 +21,12 @@ struct BallContacts {
   std::vector<double> bond_mt;  // twisting moment on j about n
   std::vector<Vec3> bond_mb;    // bending moment on j
   // Outputs of the last step.
-  std::vector<Vec3> force;     // total force on j (on i: minus this)
-  std::vector<Vec3> torque_i;  // total moment on i
-  std::vector<Vec3> torque_j;
+  std::vector<Vec3> force;  // total force on j (on i: minus this)
+  // Total moments, two per slot: [2c] on i, [2c + 1] on j, so an adjacency entry
+  // (slot << 1 | side) indexes its body's moment directly (branch-free gather).
+  std::vector<Vec3> torque;
+  // Dashpot coefficients per slot, 2 beta sqrt(m_eff k) (N s/m), set by World at rebuild.
+  std::vector<double> damp_n, damp_s;
   std::vector<double> fn;           // linear normal force (0 when not touching)
   std::vector<std::uint8_t> broke;  // set in the step a bond broke
 

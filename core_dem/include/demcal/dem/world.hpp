@@ -91,6 +91,8 @@ class World {
   void step_impl(long n);
   void rebuild();
   void update_timestep();
+  void update_wall_lists();
+  void update_slot_damping();
   template <bool Bonds>
   void ball_ball_forces();
   template <bool Rotation>
@@ -109,9 +111,16 @@ class World {
   long bonds_broken_ = 0;
   bool stale_ = true;
   double max_disp_ = 0.0;
-  double wall_drift_ = 0.0;
-  // Ball-wall history: shear force per (wall, body), wall 0..planes-1 then the cylinder.
-  std::vector<std::vector<Vec3>> wall_shear_;
+  double wall_drift_ = 0.0;      // largest wall displacement since the wall lists were made
+  double wall_list_disp_ = 0.0;  // max_disp_ when the wall lists were made
+  // Ball-wall history: shear force per (wall, body), wall 0..planes-1 then the cylinder,
+  // stored [body * n_walls + wall].
+  std::vector<Vec3> wall_shear_;
+  // Per body, a bit per wall within reach (r + skin) at the last rebuild; the wall loop
+  // visits only those. Refreshed when max_disp_ + wall_list_disp_ + wall_drift_ reaches
+  // skin / 2 (bodies and walls together cannot have closed a gap of skin by then).
+  std::vector<std::uint8_t> wall_near_;
+  std::vector<double> wall_at_rebuild_;  // plane offsets along their normal, then the radius
   // Fixed-block partial sums for deterministic wall reductions: [block][wall] {fn, k, f}.
   struct WallPartial {
     double fn = 0, k = 0;
