@@ -1,6 +1,8 @@
 // `triaxial`: runs the CTC test(s) of a scene and prints the summary table.
 //   triaxial --scene configs/scenes/weng2013_groupB.yaml [--confining 0.8MPa]...
 //            [--fidelity ci] [--seed 1] [--out DIR] [--cycles] [--stop-after-peak] [--quiet]
+//            [--snapshots N]   (particle snapshots every N samples while shearing, with --out:
+//                               DIR/<test>_snapshots.h5 + .xdmf for ParaView)
 // Exit codes: 0 ok, 1 a test failed (unstable run), 2 bad input.
 #include <omp.h>
 #include <unistd.h>
@@ -24,7 +26,7 @@ int usage(const std::string& why) {
   std::cerr << "triaxial: " << why << "\n"
             << "usage: triaxial --scene FILE [--confining P]... [--fidelity "
                "ci|fast|standard|high|full] [--seed N] [--out DIR] [--cycles] "
-               "[--stop-after-peak] [--emit-target FILE.yaml] [--quiet]\n";
+               "[--stop-after-peak] [--snapshots N] [--emit-target FILE.yaml] [--quiet]\n";
   return 2;
 }
 }  // namespace
@@ -34,6 +36,7 @@ int main(int argc, char** argv) {
   std::string scene_file, out_dir, fidelity, emit_target;
   std::vector<double> pressures;
   long seed = -1;
+  int snapshot_every = 0;
   bool cycles = false, stop_after_peak = false, quiet = false;
   for (int k = 1; k < argc; ++k) {
     const std::string a = argv[k];
@@ -52,7 +55,18 @@ int main(int argc, char** argv) {
         seed = std::stol(value("--seed"));
       else if (a == "--emit-target")
         emit_target = value("--emit-target");
-      else if (a == "--cycles")
+      else if (a == "--snapshots") {
+        const std::string v = value("--snapshots");
+        std::size_t used = 0;
+        int n = -1;
+        try {
+          n = std::stoi(v, &used);
+        } catch (const std::exception&) {
+          used = 0;
+        }
+        if (used != v.size() || n < 0) return usage("--snapshots: needs an integer >= 0, got " + v);
+        snapshot_every = n;
+      } else if (a == "--cycles")
         cycles = true;
       else if (a == "--stop-after-peak")
         stop_after_peak = true;
@@ -72,6 +86,8 @@ int main(int argc, char** argv) {
     }
   }
   if (scene_file.empty()) return usage("--scene is required");
+  if (snapshot_every > 0 && out_dir.empty())
+    std::cerr << "triaxial: warning: --snapshots without --out: snapshots are not written\n";
   exp::Scene scene;
   try {
     std::map<std::string, std::string> overrides;
@@ -103,6 +119,7 @@ int main(int argc, char** argv) {
     req.sigma_3 = pressures[k];
     req.cycles = cycles;
     req.stop_after_peak = stop_after_peak;
+    req.snapshot_every = snapshot_every;
     req.progress = !quiet && !parallel && isatty(2);
     results[k] = exp::run_triaxial(scene, req, spec);
   }

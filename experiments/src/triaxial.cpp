@@ -65,6 +65,26 @@ void set_servo(dem::Servo& s, bool on, double target, double gain, double vmax) 
   s.max_speed = vmax;
 }
 
+ParticleSnapshot take_snapshot(const dem::World& w, double time, double eps_1) {
+  ParticleSnapshot snap;
+  snap.time = time;
+  snap.eps_1 = eps_1;
+  const std::size_t n = w.bodies.size();
+  snap.xyz.reserve(3 * n);
+  snap.radius.reserve(n);
+  snap.speed.reserve(n);
+  for (std::size_t b = 0; b < n; ++b) {
+    const auto& x = w.bodies.pos[b];
+    const auto& v = w.bodies.vel[b];
+    snap.xyz.push_back(static_cast<float>(x.x));
+    snap.xyz.push_back(static_cast<float>(x.y));
+    snap.xyz.push_back(static_cast<float>(x.z));
+    snap.radius.push_back(static_cast<float>(w.bodies.radius[b]));
+    snap.speed.push_back(static_cast<float>(std::sqrt(v.x * v.x + v.y * v.y + v.z * v.z)));
+  }
+  return snap;
+}
+
 }  // namespace
 
 TriaxialResult run_triaxial(const Scene& scene, const TriaxialRequest& req,
@@ -174,6 +194,10 @@ TriaxialResult run_triaxial(const Scene& scene, const TriaxialRequest& req,
     const long every = std::clamp(static_cast<long>(expected_steps / 600.0), 1L, pr.sample_every);
     // Loops span a small strain range: sample them eight times as densely.
     const long every_loop = std::max(1L, every / 8);
+    const std::size_t snapshot_every =
+        req.snapshot_every > 0 ? static_cast<std::size_t>(req.snapshot_every) : 0;
+    std::size_t last_snapshot = 0;  // series size at the last snapshot
+    if (snapshot_every > 0) res.snapshots.push_back(take_snapshot(w, 0.0, 0.0));
     while (w.step_count() - shear_step0 < max_shear_steps) {
       w.step(phase == Phase::Loading ? every : every_loop);
       const double h = platen_gap(w), r = w.cylinder->radius;
@@ -203,6 +227,10 @@ TriaxialResult run_triaxial(const Scene& scene, const TriaxialRequest& req,
       // The lateral servo needs a few samples to catch the start of shearing.
       if (eps_1 > 0.002) max_s3_err = std::max(max_s3_err, std::abs(s3 / sigma_3 - 1));
       progress("shearing", eps_1, q);
+      if (snapshot_every > 0 && s.size() % snapshot_every == 0) {
+        res.snapshots.push_back(take_snapshot(w, s.time.back(), eps_1));
+        last_snapshot = s.size();
+      }
       switch (phase) {
         case Phase::Loading:
           if (next_cycle < cycle_q.size() && q >= cycle_q[next_cycle]) {
@@ -238,6 +266,8 @@ TriaxialResult run_triaxial(const Scene& scene, const TriaxialRequest& req,
         break;
     }
     if (req.progress) std::fprintf(stderr, "\n");
+    if (snapshot_every > 0 && s.size() > 0 && last_snapshot != s.size())
+      res.snapshots.push_back(take_snapshot(w, s.time.back(), s.eps_1.back()));
     const analysis::FailurePoint f = analysis::find_failure(s);
     res.summary.q_f = f.q_f;
     res.summary.eps_1_f = f.eps_1_f;

@@ -35,7 +35,66 @@ double mean_loop_g(const TriaxialResult& r) {
     }
   return n ? sum / n : NAN;
 }
+std::string number(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.9g", v);
+  return buf;
+}
 }  // namespace
+
+void write_snapshots(const std::string& h5_file, const std::string& xdmf_file,
+                     const TriaxialResult& result) {
+  const std::string h5_name = std::filesystem::path(h5_file).filename().string();
+  io::H5Writer h5(h5_file);
+  h5.write_attr("/", "sigma_3", result.summary.sigma_3);
+  h5.write_attr("/", "count", static_cast<long long>(result.snapshots.size()));
+  h5.create_group("/snapshots");
+  std::vector<double> times, strains;
+  std::ostringstream x;
+  x << "<?xml version=\"1.0\" ?>\n"
+    << "<Xdmf Version=\"3.0\" xmlns:xi=\"http://www.w3.org/2001/XInclude\">\n"
+    << "  <Domain>\n"
+    << "    <Grid Name=\"particles\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+  for (std::size_t k = 0; k < result.snapshots.size(); ++k) {
+    const ParticleSnapshot& sn = result.snapshots[k];
+    const std::size_t n = sn.balls();
+    const std::string g = "/snapshots/" + std::to_string(k);
+    h5.write_matrix(g, "position", n, 3, sn.xyz);
+    h5.write_float_series(g, "radius", sn.radius);
+    h5.write_float_series(g, "speed", sn.speed);
+    h5.write_attr(g, "time", sn.time);
+    h5.write_attr(g, "eps_1", sn.eps_1);
+    h5.write_attr(g, "balls", static_cast<long long>(n));
+    times.push_back(sn.time);
+    strains.push_back(sn.eps_1);
+    const std::string ns = std::to_string(n);
+    auto item = [&](const std::string& dims, const std::string& dataset) {
+      return "<DataItem Dimensions=\"" + dims +
+             "\" NumberType=\"Float\" Precision=\"4\" Format=\"HDF\">" + h5_name + ":" + g + "/" +
+             dataset + "</DataItem>";
+    };
+    x << "      <Grid Name=\"snapshot_" << k << "\" GridType=\"Uniform\">\n"
+      << "        <Time Value=\"" << number(sn.time) << "\"/>\n"
+      << "        <Information Name=\"eps_1\" Value=\"" << number(sn.eps_1) << "\"/>\n"
+      << "        <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << ns
+      << "\" NodesPerElement=\"1\"/>\n"
+      << "        <Geometry GeometryType=\"XYZ\">\n"
+      << "          " << item(ns + " 3", "position") << "\n"
+      << "        </Geometry>\n";
+    for (const char* a : {"radius", "speed"})
+      x << "        <Attribute Name=\"" << a << "\" AttributeType=\"Scalar\" Center=\"Node\">\n"
+        << "          " << item(ns, a) << "\n"
+        << "        </Attribute>\n";
+    x << "      </Grid>\n";
+  }
+  x << "    </Grid>\n"
+    << "  </Domain>\n"
+    << "</Xdmf>\n";
+  h5.write_series("/", "time", times);
+  h5.write_series("/", "eps_1", strains);
+  h5.commit();
+  io::write_text_atomic(xdmf_file, x.str());
+}
 
 void write_triaxial_results(const std::string& dir, const Scene& scene,
                             const std::vector<TriaxialResult>& results,
@@ -66,6 +125,11 @@ void write_triaxial_results(const std::string& dir, const Scene& scene,
     h5.write_attr(g, "bonds_broken", static_cast<long long>(s.bonds_broken));
     h5.write_attr(g, "porosity", s.porosity);
     h5.write_attr(g, "wall_seconds", s.wall_seconds);
+    if (!r.snapshots.empty()) {
+      const std::string stem = g.substr(7) + "_snapshots";
+      write_snapshots(dir + "/" + stem + ".h5", dir + "/" + stem + ".xdmf", r);
+      h5.write_attr(g, "snapshots", stem + ".xdmf");
+    }
     if (r.ok) {
       analysis::write_series(h5, g, r.series);
       const auto q = analysis::deviator_stress(r.series);

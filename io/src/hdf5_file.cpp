@@ -268,7 +268,54 @@ void write_1d(hid_t group, const std::string& file, const std::string& full, con
   }
 }
 
+template <typename T>
+void write_2d(hid_t group, const std::string& file, const std::string& full, const char* name,
+              hid_t file_type, hid_t mem_type, std::size_t rows, std::size_t cols,
+              const std::vector<T>& data) {
+  if (rows * cols != data.size()) {
+    fail(file, "matrix \"" + full + "\" is declared " + std::to_string(rows) + " x " +
+                   std::to_string(cols) + " but has " + std::to_string(data.size()) + " values");
+  }
+  if (H5Lexists(group, name, H5P_DEFAULT) > 0) fail(file, "\"" + full + "\" already exists");
+  const hsize_t dims[2] = {rows, cols};
+  Handle space(H5Screate_simple(2, dims, nullptr), H5Sclose);
+  Handle ds(H5Dcreate2(group, name, file_type, space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+            H5Dclose);
+  if (!ds.valid()) fail(file, "cannot create dataset \"" + full + "\"");
+  if (!data.empty() &&
+      H5Dwrite(ds.get(), mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()) < 0) {
+    fail(file, "cannot write dataset \"" + full + "\"");
+  }
+}
+
 }  // namespace
+
+void H5Writer::write_float_series(const std::string& group_path, const std::string& name,
+                                  const std::vector<float>& values) {
+  const std::string full = member(group_path, name);
+  check_open("\"" + full + "\"");
+  check_name(path_, name);
+  Handle g(static_cast<hid_t>(open_group(group_path)), H5Gclose);
+  write_1d(g.get(), path_, full, name.c_str(), H5T_IEEE_F32LE, H5T_NATIVE_FLOAT, values);
+}
+
+void H5Writer::write_matrix(const std::string& group_path, const std::string& name,
+                            std::size_t rows, std::size_t cols, const std::vector<double>& data) {
+  const std::string full = member(group_path, name);
+  check_open("\"" + full + "\"");
+  check_name(path_, name);
+  Handle g(static_cast<hid_t>(open_group(group_path)), H5Gclose);
+  write_2d(g.get(), path_, full, name.c_str(), H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, rows, cols, data);
+}
+
+void H5Writer::write_matrix(const std::string& group_path, const std::string& name,
+                            std::size_t rows, std::size_t cols, const std::vector<float>& data) {
+  const std::string full = member(group_path, name);
+  check_open("\"" + full + "\"");
+  check_name(path_, name);
+  Handle g(static_cast<hid_t>(open_group(group_path)), H5Gclose);
+  write_2d(g.get(), path_, full, name.c_str(), H5T_IEEE_F32LE, H5T_NATIVE_FLOAT, rows, cols, data);
+}
 
 void H5Writer::write_series(const std::string& group_path, const std::string& name,
                             const std::vector<double>& values) {
@@ -455,6 +502,31 @@ Table H5Reader::read_table(const std::string& group_path, const std::string& nam
   t.names = read_string_array_attr(g.get(), "columns", path_, what);
   for (const std::string& c : t.names) t.columns.push_back(read_series(full, c));
   return t;
+}
+
+Matrix H5Reader::read_matrix(const std::string& group_path, const std::string& name) const {
+  const hid_t file = static_cast<hid_t>(file_);
+  const std::string full = member(group_path, name);
+  const std::string what = "dataset \"" + full + "\"";
+  if (!path_exists(file, full)) fail(path_, "no " + what);
+  Handle ds(H5Dopen2(file, full.c_str(), H5P_DEFAULT), H5Dclose);
+  if (!ds.valid()) fail(path_, what + " is not a dataset");
+  Handle space(H5Dget_space(ds.get()), H5Sclose);
+  if (H5Sget_simple_extent_ndims(space.get()) != 2) fail(path_, what + " is not 2-D");
+  Handle type(H5Dget_type(ds.get()), H5Tclose);
+  const H5T_class_t cls = H5Tget_class(type.get());
+  if (cls != H5T_FLOAT && cls != H5T_INTEGER) fail(path_, what + " is not numeric");
+  hsize_t dims[2] = {0, 0};
+  H5Sget_simple_extent_dims(space.get(), dims, nullptr);
+  Matrix m;
+  m.rows = static_cast<std::size_t>(dims[0]);
+  m.cols = static_cast<std::size_t>(dims[1]);
+  m.data.resize(m.rows * m.cols);
+  if (!m.data.empty() &&
+      H5Dread(ds.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, m.data.data()) < 0) {
+    fail(path_, "cannot read " + what);
+  }
+  return m;
 }
 
 std::string H5Reader::read_string(const std::string& group_path, const std::string& name) const {

@@ -21,6 +21,7 @@ demcal_add_test(NAME test_triaxial
     test_triaxial_golden.cpp
     test_triaxial_protocol.cpp
     test_triaxial_servo.cpp
+    test_triaxial_snapshots.cpp
     test_triaxial_specimen.cpp
   LIBS demcal_experiments)
 

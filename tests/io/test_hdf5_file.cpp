@@ -68,6 +68,45 @@ TEST(Hdf5File, RoundTripsEverything) {
   EXPECT_EQ(r.list(""), (std::vector<std::string>{"curves", "summary", "input", "a"}));
 }
 
+TEST(Hdf5File, RoundTripsMatricesAndFloatSeries) {
+  testing::TempDir tmp;
+  const std::string file = tmp.file("m.h5");
+  const std::vector<double> d = {1.0, 2.0, 3.0, 4.0, 5.0, 1.0 / 3.0};  // 2 x 3
+  const std::vector<float> f = {0.5f, -1.25f, 3.0e-3f, 7.0f, 1.0f / 3.0f, 1e30f,
+                                0.0f, -0.0f,  2.0f,    4.0f, 8.0f,        16.0f};  // 4 x 3
+  const std::vector<float> fs1 = {1.0f / 7.0f, 2.5f, -3.0f};
+  {
+    H5Writer w(file);
+    w.write_matrix("m", "d", 2, 3, d);
+    w.write_matrix("m", "f", 4, 3, f);
+    w.write_matrix("m", "empty", 0, 3, std::vector<float>{});
+    w.write_float_series("m", "s", fs1);
+    EXPECT_THROW(w.write_matrix("m", "bad", 2, 2, d), std::runtime_error);  // 6 values != 4
+    EXPECT_THROW(w.write_matrix("m", "d", 2, 3, d), std::runtime_error);    // exists
+    w.commit();
+  }
+  H5Reader r(file);
+  const Matrix md = r.read_matrix("m", "d");
+  EXPECT_EQ(md.rows, 2u);
+  EXPECT_EQ(md.cols, 3u);
+  EXPECT_EQ(md.data, d);  // bitwise
+  EXPECT_EQ(md(1, 2), 1.0 / 3.0);
+  const Matrix mf = r.read_matrix("m", "f");
+  ASSERT_EQ(mf.rows, 4u);
+  ASSERT_EQ(mf.cols, 3u);
+  for (std::size_t i = 0; i < f.size(); ++i) EXPECT_EQ(mf.data[i], static_cast<double>(f[i]));
+  EXPECT_EQ(mf(0, 1), -1.25);
+  const Matrix me = r.read_matrix("m", "empty");
+  EXPECT_EQ(me.rows, 0u);
+  EXPECT_EQ(me.cols, 3u);
+  EXPECT_TRUE(me.data.empty());
+  const auto s = r.read_series("m", "s");
+  ASSERT_EQ(s.size(), fs1.size());
+  for (std::size_t i = 0; i < s.size(); ++i) EXPECT_EQ(s[i], static_cast<double>(fs1[i]));
+  EXPECT_THROW(r.read_series("m", "d"), std::runtime_error);  // 2-D, not a series
+  EXPECT_THROW(r.read_matrix("m", "s"), std::runtime_error);  // 1-D, not a matrix
+}
+
 TEST(Hdf5File, NothingUnderFinalNameBeforeCommit) {
   testing::TempDir tmp;
   const std::string file = tmp.file("log.h5");

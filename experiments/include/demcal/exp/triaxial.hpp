@@ -19,6 +19,9 @@ struct TriaxialRequest {
   double peak_estimate = 0.0;    // Pa; 0: estimate from sigma_3 with phi 40 deg
   bool stop_after_peak = false;  // stop once the peak is found and passed
   bool progress = false;         // print progress lines to stderr
+  // Particle snapshots while shearing: one every `snapshot_every` samples of the series, plus
+  // one at the start and one at the end of shearing. 0: none (and no cost).
+  int snapshot_every = 0;
 };
 
 struct TriaxialSummary {
@@ -47,12 +50,23 @@ struct ShearDiagnostics {
   std::vector<double> kinetic_energy;  // J
 };
 
+// The balls at one instant of shearing, in float to keep a long run's snapshots small.
+struct ParticleSnapshot {
+  double time = 0;            // s since the start of shearing
+  double eps_1 = 0;           // axial strain at that instant
+  std::vector<float> xyz;     // m, x y z per ball (3 per ball)
+  std::vector<float> radius;  // m
+  std::vector<float> speed;   // m/s, |translational velocity|
+  std::size_t balls() const { return radius.size(); }
+};
+
 struct TriaxialResult {
   bool ok = false;
   std::string failure;  // why the run stopped, when !ok (a DemError message)
   TriaxialSummary summary;
   TriaxialSeries series;
   ShearDiagnostics diagnostics;
+  std::vector<ParticleSnapshot> snapshots;  // empty unless request.snapshot_every > 0
 };
 
 // A generated, equilibrated specimen before bonds and consolidation; reusable by every test

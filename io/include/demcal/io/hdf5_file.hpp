@@ -3,6 +3,7 @@
 // renamed onto the final name at commit) and read back by the mirror-image reader.
 // Uses the HDF5 C API; the HDF5 library is not thread-safe here: one thread per file at a time.
 #include <concepts>
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -11,7 +12,9 @@
 namespace demcal::io {
 
 // Layout (what H5Reader expects; also readable from h5py):
-//   series          1-D dataset of float64 (int64 for int series) at group_path/name
+//   series          1-D dataset of float64 (int64 for int series, float32 for float series)
+//                   at group_path/name
+//   matrix          2-D dataset rows x cols (row-major), float64 or float32
 //   table           group group_path/name with one 1-D float64 dataset per column and a
 //                   string-array attribute "columns" giving the column order
 //   text            scalar fixed-length string dataset
@@ -36,6 +39,16 @@ class H5Writer {
                     const std::vector<double>& values);
   void write_int_series(const std::string& group_path, const std::string& name,
                         const std::vector<long long>& values);
+  // float32 on disk: bulk particle data (snapshots), where half the size matters more than
+  // the digits.
+  void write_float_series(const std::string& group_path, const std::string& name,
+                          const std::vector<float>& values);
+  // A rows x cols 2-D dataset from row-major `data` (size rows * cols, else throws): float64
+  // for double data, float32 for float data. E.g. positions as N x 3.
+  void write_matrix(const std::string& group_path, const std::string& name, std::size_t rows,
+                    std::size_t cols, const std::vector<double>& data);
+  void write_matrix(const std::string& group_path, const std::string& name, std::size_t rows,
+                    std::size_t cols, const std::vector<float>& data);
   void write_table(const std::string& group_path, const std::string& name,
                    const std::vector<std::string>& column_names,
                    const std::vector<std::vector<double>>& columns);
@@ -82,6 +95,14 @@ class H5Writer {
   bool committed_ = false;
 };
 
+// A 2-D dataset read back: row-major data of rows x cols values.
+struct Matrix {
+  std::size_t rows = 0;
+  std::size_t cols = 0;
+  std::vector<double> data;
+  double operator()(std::size_t r, std::size_t c) const { return data[r * cols + c]; }
+};
+
 // Read-only access to a file written by H5Writer (or any file with the same layout).
 class H5Reader {
  public:
@@ -96,6 +117,8 @@ class H5Reader {
   std::vector<long long> read_int_series(const std::string& group_path,
                                          const std::string& name) const;
   Table read_table(const std::string& group_path, const std::string& name) const;
+  // A 2-D numeric dataset (float32 data comes back exactly as double).
+  Matrix read_matrix(const std::string& group_path, const std::string& name) const;
   std::string read_string(const std::string& group_path, const std::string& name) const;
 
   std::string read_attr_string(const std::string& object_path, const std::string& key) const;
