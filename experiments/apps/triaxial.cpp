@@ -23,10 +23,11 @@ using namespace demcal;
 
 namespace {
 int usage(const std::string& why) {
-  std::cerr << "triaxial: " << why << "\n"
-            << "usage: triaxial --scene FILE [--confining P]... [--fidelity "
-               "ci|fast|standard|high|full] [--seed N] [--out DIR] [--cycles] "
-               "[--stop-after-peak] [--snapshots N] [--emit-target FILE.yaml] [--quiet]\n";
+  std::cerr
+      << "triaxial: " << why << "\n"
+      << "usage: triaxial --scene FILE [--confining P]... [--fidelity "
+         "ci|fast|standard|high|full] [--seed N] [--set PATH=VALUE]... [--out DIR] [--cycles] "
+         "[--stop-after-peak] [--snapshots N] [--emit-target FILE.yaml] [--quiet]\n";
   return 2;
 }
 }  // namespace
@@ -34,6 +35,7 @@ int usage(const std::string& why) {
 int main(int argc, char** argv) {
   std::cout << io::version_line("triaxial") << std::endl;
   std::string scene_file, out_dir, fidelity, emit_target;
+  std::map<std::string, std::string> sets;  // --set PATH=VALUE scene overrides
   std::vector<double> pressures;
   long seed = -1;
   int snapshot_every = 0;
@@ -53,7 +55,13 @@ int main(int argc, char** argv) {
         fidelity = value("--fidelity");
       else if (a == "--seed")
         seed = std::stol(value("--seed"));
-      else if (a == "--emit-target")
+      else if (a == "--set") {
+        const std::string kv = value("--set");
+        const auto eq = kv.find('=');
+        if (eq == std::string::npos || eq == 0)
+          return usage("--set needs PATH=VALUE (e.g. materials.ball_ball.friction=0.6), got " + kv);
+        sets[kv.substr(0, eq)] = kv.substr(eq + 1);
+      } else if (a == "--emit-target")
         emit_target = value("--emit-target");
       else if (a == "--snapshots") {
         const std::string v = value("--snapshots");
@@ -91,6 +99,7 @@ int main(int argc, char** argv) {
   exp::Scene scene;
   try {
     std::map<std::string, std::string> overrides;
+    overrides = sets;
     if (!fidelity.empty()) overrides["specimen.fidelity"] = fidelity;
     if (seed >= 0) overrides["numerics.seed"] = std::to_string(seed);
     scene = exp::load_scene(scene_file, overrides);
