@@ -16,3 +16,11 @@ demcal_add_test(NAME test_calibrate
 add_test(NAME calibration_ci_weng2013_groupB
          COMMAND sh -c "rm -rf '${CMAKE_BINARY_DIR}/runs/calibration_ci' && '$<TARGET_FILE:calibrate>' --config '${CMAKE_SOURCE_DIR}/configs/calibrations/ci.yaml' --target weng2013_groupB --out '${CMAKE_BINARY_DIR}/runs/calibration_ci' --check")
 set_tests_properties(calibration_ci_weng2013_groupB PROPERTIES LABELS calibration TIMEOUT 900)
+
+# The DEM twin experiment (issue 6): target by `triaxial --emit-target` from known parameters,
+# calibration from 30 % away, both recovered within 5 %.
+add_test(NAME calibration_twin_dem
+         COMMAND ${CMAKE_COMMAND} -DTRIAXIAL=$<TARGET_FILE:triaxial> -DCALIBRATE=$<TARGET_FILE:calibrate>
+                 -DSOURCE=${CMAKE_SOURCE_DIR} -DWORK=${CMAKE_BINARY_DIR}/runs/twin_dem
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/twin_dem.cmake)
+set_tests_properties(calibration_twin_dem PROPERTIES LABELS calibration TIMEOUT 900)
