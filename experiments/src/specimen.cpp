@@ -99,6 +99,22 @@ std::vector<double> sample_diameters(const Grading& g, const Fidelity& level, do
   return d;
 }
 
+void add_triaxial_walls(dem::World& w, double radius, double height, const dem::LinearLaw& law) {
+  dem::PlaneWall bottom, top;
+  bottom.point = {0, 0, 0};
+  bottom.normal = {0, 0, 1};
+  top.point = {0, 0, height};
+  top.normal = {0, 0, -1};
+  bottom.law = top.law = law;
+  w.planes = {bottom, top};
+  dem::CylinderWall cyl;
+  cyl.radius = radius;
+  cyl.height_plane_a = 0;
+  cyl.height_plane_b = 1;
+  cyl.law = law;
+  w.cylinder = cyl;
+}
+
 std::string specimen_key(const Scene& s) {
   std::ostringstream k;
   k.precision(17);
@@ -132,19 +148,7 @@ std::shared_ptr<const Specimen> generate_specimen(const Scene& scene) {
   wall_law.effective_modulus = scene.specimen.generation_modulus;
   wall_law.friction = 0.0;
   const double R = spec->cylinder_radius, H = spec->height;
-  dem::PlaneWall bottom, top;
-  bottom.point = {0, 0, 0};
-  bottom.normal = {0, 0, 1};
-  top.point = {0, 0, H};
-  top.normal = {0, 0, -1};
-  bottom.law = top.law = wall_law;
-  w.planes = {bottom, top};
-  dem::CylinderWall cyl;
-  cyl.radius = R;
-  cyl.height_plane_a = 0;
-  cyl.height_plane_b = 1;
-  cyl.law = wall_law;
-  w.cylinder = cyl;
+  add_triaxial_walls(w, R, H, wall_law);
 
   // Random placement at a fraction s0 of the final radii (solid fraction ~ 0.1).
   std::mt19937_64 rng(seed ^ 0x9E3779B97F4A7C15ull);

@@ -32,19 +32,7 @@ dem::World build_world(const Scene& scene, const Specimen& spec) {
   // relieved by consolidation, so the overlap guard is strict only while shearing.
   w.settings.max_overlap_fraction = 1.0;
   w.ball_law = scene.materials.ball_ball;
-  dem::PlaneWall bottom, top;
-  bottom.point = {0, 0, 0};
-  bottom.normal = {0, 0, 1};
-  top.point = {0, 0, spec.height};
-  top.normal = {0, 0, -1};
-  bottom.law = top.law = scene.materials.ball_facet;
-  w.planes = {bottom, top};
-  dem::CylinderWall cyl;
-  cyl.radius = spec.cylinder_radius;
-  cyl.height_plane_a = 0;
-  cyl.height_plane_b = 1;
-  cyl.law = scene.materials.ball_facet;
-  w.cylinder = cyl;
+  add_triaxial_walls(w, spec.cylinder_radius, spec.height, scene.materials.ball_facet);
   w.bodies.reserve(spec.pos.size());
   for (std::size_t b = 0; b < spec.pos.size(); ++b)
     w.bodies.add_sphere(spec.pos[b], spec.radius[b], scene.materials.density);

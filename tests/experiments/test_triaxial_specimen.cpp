@@ -33,21 +33,7 @@ dem::World specimen_world(const Scene& scene, const Specimen& spec, bool walls) 
   w.settings.dt_safety = scene.numerics.timestep_safety;
   w.ball_law = scene.materials.ball_ball;
   w.bond_law = scene.materials.bond;
-  if (walls) {
-    dem::PlaneWall bottom, top;
-    bottom.point = {0, 0, 0};
-    bottom.normal = {0, 0, 1};
-    top.point = {0, 0, spec.height};
-    top.normal = {0, 0, -1};
-    bottom.law = top.law = scene.materials.ball_facet;
-    w.planes = {bottom, top};
-    dem::CylinderWall cyl;
-    cyl.radius = spec.cylinder_radius;
-    cyl.height_plane_a = 0;
-    cyl.height_plane_b = 1;
-    cyl.law = scene.materials.ball_facet;
-    w.cylinder = cyl;
-  }
+  if (walls) add_triaxial_walls(w, spec.cylinder_radius, spec.height, scene.materials.ball_facet);
   for (std::size_t b = 0; b < spec.pos.size(); ++b)
     w.bodies.add_sphere(spec.pos[b], spec.radius[b], scene.materials.density);
   return w;
@@ -69,7 +55,8 @@ TEST(TriaxialSpecimen, BondCountEqualsBruteForcePairsWithinBondGap) {
   // find every pair: install_bonds searches again then.
   dem::World wide = specimen_world(scene, *spec, false);
   const double wide_gap = 4e-3;
-  EXPECT_EQ(wide.install_bonds(wide_gap), brute_force_bond_pairs(spec->pos, spec->radius, wide_gap));
+  EXPECT_EQ(wide.install_bonds(wide_gap),
+            brute_force_bond_pairs(spec->pos, spec->radius, wide_gap));
 }
 
 // Reference: the same brute-force count, but after the world has stepped (neighbour lists
@@ -88,7 +75,8 @@ TEST(TriaxialSpecimen, BondCountAfterSteppingEqualsBruteForce) {
 // Reference: bonds exist after the protocol's installation stage for the bonded group B.
 TEST(TriaxialSpecimen, GroupBRunInstallsBonds) {
   const Scene scene = testing::group_b({{"protocol.max_axial_strain", "0.002"}});
-  const TriaxialResult res = run_triaxial(scene, {.sigma_3 = 0.8e6}, testing::cached_specimen(scene));
+  const TriaxialResult res =
+      run_triaxial(scene, {.sigma_3 = 0.8e6}, testing::cached_specimen(scene));
   ASSERT_TRUE(res.ok) << res.failure;
   EXPECT_GT(res.summary.bonds_installed, 0);
   std::printf("group B ci: %ld balls, %ld bonds installed\n", res.summary.balls,
@@ -113,8 +101,8 @@ TEST(TriaxialSpecimen, PorosityWithinHalfAPercentAndBallsInsideTheCylinder) {
   EXPECT_NEAR(spec->porosity, porosity, 1e-12);  // the specimen reports the same measure
 
   // Containment: the walls are soft (linear law, 100 MPa generation modulus), so a ball may
-  // press into a wall: at ci the packing needs a mean ball-ball overlap near 10 % of the radius (the
-  // generation warns), and the largest wall penetration is of that order; allow 20 %.
+  // press into a wall: at ci the packing needs a mean ball-ball overlap near 10 % of the radius
+  // (the generation warns), and the largest wall penetration is of that order; allow 20 %.
   const double tol = 0.20;
   double worst = 0.0;  // largest wall penetration / radius
   for (std::size_t b = 0; b < spec->pos.size(); ++b) {
@@ -127,9 +115,10 @@ TEST(TriaxialSpecimen, PorosityWithinHalfAPercentAndBallsInsideTheCylinder) {
     EXPECT_GE(x.z - r, -tol * r) << "ball " << b << " below the bottom platen";
     EXPECT_LE(x.z + r, H + tol * r) << "ball " << b << " above the top platen";
   }
-  std::printf("ci specimen: %zu balls, porosity %.4f (target %.4f), largest wall penetration "
-              "%.1f %% of the radius, mean ball-ball overlap %.1f %%\n",
-              spec->pos.size(), porosity, target, 100 * worst, 100 * spec->mean_overlap_ratio);
+  std::printf(
+      "ci specimen: %zu balls, porosity %.4f (target %.4f), largest wall penetration "
+      "%.1f %% of the radius, mean ball-ball overlap %.1f %%\n",
+      spec->pos.size(), porosity, target, 100 * worst, 100 * spec->mean_overlap_ratio);
 }
 
 // Reference: the paper's full-scale specimen, 194,232 balls at porosity 0.20 (DESIGN.md §5),

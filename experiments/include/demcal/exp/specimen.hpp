@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "demcal/dem/vec3.hpp"
+#include "demcal/dem/world.hpp"
 #include "demcal/exp/scene.hpp"
 
 namespace demcal::exp {
@@ -30,6 +31,11 @@ struct Specimen {
 // log-uniform by mass inside each sieve interval, capped at the level's maximum size.
 std::vector<double> sample_diameters(const Grading& grading, const Fidelity& level, double porosity,
                                      std::uint64_t seed);
+
+// The walls of the triaxial cell: plane 0 the bottom platen (z = 0, normal +z), plane 1 the
+// top platen (z = height, normal -z), and the cylinder of the given radius about the z axis
+// (its stress height is the platen gap). Replaces the world's walls.
+void add_triaxial_walls(dem::World& w, double radius, double height, const dem::LinearLaw& law);
 
 // Expected ball count of the same (no sampling), for tables and tests.
 double expected_ball_count(const Grading& grading, const Fidelity& level, double porosity);
