@@ -183,6 +183,31 @@ std::shared_ptr<const Specimen> generate_specimen(const Scene& scene) {
     settle += 500;
     if (w.unbalanced_force_ratio() < 0.01) break;
   }
+  // Deep overlaps: at wide gradings a matrix ball can end up wedged between gravel (measured
+  // at the standard level: 261 pairs above 0.4 of the smaller radius, the deepest 0.71, and
+  // the shearing guard then stops the test). Frictionless cycles let the packing rearrange
+  // around them; a packing without such pairs (the ci level: deepest 0.27) is not touched.
+  auto deepest_overlap = [&w] {
+    double worst = 0.0;
+    const dem::BallContacts& c = w.contacts();
+    for (std::size_t k = 0; k < c.size(); ++k) {
+      const double ri = w.bodies.radius[c.i[k]], rj = w.bodies.radius[c.j[k]];
+      const double ov = ri + rj - dem::norm(w.bodies.pos[c.j[k]] - w.bodies.pos[c.i[k]]);
+      worst = std::max(worst, ov / std::min(ri, rj));
+    }
+    return worst;
+  };
+  constexpr double kDeep = 0.3;
+  if (deepest_overlap() > kDeep) {
+    dem::LinearLaw frictionless = w.ball_law;
+    frictionless.friction = 0.0;
+    w.set_ball_law(frictionless);
+    for (int round = 0; round < 10 && deepest_overlap() > kDeep; ++round) w.step(2000);
+    dem::LinearLaw law = w.ball_law;
+    law.friction = scene.specimen.generation_friction;
+    w.set_ball_law(law);
+    w.step(2000);
+  }
   spec->steps = w.step_count();
   spec->pos = w.bodies.pos;
   spec->radius = w.bodies.radius;
