@@ -292,7 +292,7 @@ void World::ball_ball_forces() {
     double fn_lin = 0.0;
     if (gap < 0.0) {
       const double overlap = -gap;
-      if (overlap > max_frac * std::min(ri, rj)) bad = std::min(bad, static_cast<long>(c));
+      if (overlap > overlap_limit(max_frac, ri, rj)) bad = std::min(bad, static_cast<long>(c));
       const Springs s = ball_ball_springs(law, ri, rj);
       fn_lin = s.kn * overlap;
       double fn_tot = fn_lin;
@@ -354,12 +354,14 @@ void World::ball_ball_forces() {
   bonds_broken_ += broken;
   if (bad != std::numeric_limits<long>::max()) {
     const std::uint32_t i = C.i[bad], j = C.j[bad];
-    const double overlap = bodies.radius[i] + bodies.radius[j] - norm(pos[j] - pos[i]);
+    const double ri = bodies.radius[i], rj = bodies.radius[j];
+    const double overlap = ri + rj - norm(pos[j] - pos[i]);
     std::ostringstream s;
     s << "excessive overlap at step " << step_ << " (stage " << stage << "): bodies " << i
-      << " and " << j << " overlap by " << overlap << " m, more than " << max_frac
-      << " of the smaller radius " << std::min(bodies.radius[i], bodies.radius[j])
-      << " m; lower the timestep safety factor, the loading speed or the servo gain, or raise "
+      << " (radius " << ri << " m) and " << j << " (radius " << rj << " m) overlap by "
+      << overlap << " m, more than the limit " << overlap_limit(max_frac, ri, rj)
+      << " m (max_overlap_fraction " << max_frac
+      << " of the mean radius, at most twice that of the smaller radius); lower the timestep safety factor, the loading speed or the servo gain, or raise "
          "the contact stiffness";
     throw DemError(DemError::Kind::Overlap, s.str());
   }

@@ -1,5 +1,5 @@
 # Engine tests: analytic contact answers, brute-force oracles, determinism.
 demcal_add_test(NAME test_core_dem
   SOURCES test_linear_contact.cpp test_parallel_bond.cpp test_neighbor_search.cpp
-          test_assembly.cpp
+          test_assembly.cpp test_overlap_guard.cpp
   LIBS demcal_core_dem)

@@ -25,7 +25,10 @@ struct WorldSettings {
   double fixed_dt = 0.0;              // s; 0 selects the automatic critical step
   double dt_safety = 0.8;             // global dt = safety * min_i sqrt(m_i / k_i)
   double skin = 0.0;                  // m; 0 selects 0.4 * smallest radius
-  double max_overlap_fraction = 0.5;  // of the smaller radius; beyond it the run stops
+  // Ball-ball overlap guard: a pair stops the run when its overlap exceeds
+  // overlap_limit(max_overlap_fraction, ri, rj) below; a ball-wall contact when it exceeds
+  // this fraction of the ball radius.
+  double max_overlap_fraction = 0.5;
   bool density_scaling = false;     // inertial masses scaled so each body's critical step is equal
   double density_scaling_dt = 0.0;  // s, the step density scaling aims at (required when on)
   // OpenMP threads of the step loops; 0: all available, except that scenes under
@@ -34,6 +37,19 @@ struct WorldSettings {
   int threads = 0;
   static constexpr std::size_t kSerialBelow = 2000;
 };
+
+// The ball-ball overlap limit: the fraction of the pair's mean radius, capped at twice the
+// fraction of the smaller radius. For equal balls it is fraction * r. It follows the mean
+// radius because the deformability method gives a large-small pair the soft stiffness
+// kn = pi rmin^2 E* / (ri + rj): at a gravel-matrix ratio of 4 its contact strain
+// overlap / (ri + rj) reaches that of an equal pair at 2.5x the overlap relative to rmin
+// (the `standard` level's 8 mm / 33 mm pairs reach 0.5 rmin at 1.6 MPa in a sound run).
+// The cap keeps the small ball's centre outside the large one at the default 0.5.
+inline double overlap_limit(double fraction, double ri, double rj) {
+  const double rmin = ri < rj ? ri : rj;
+  const double mean = 0.5 * (ri + rj);
+  return fraction * (mean < 2.0 * rmin ? mean : 2.0 * rmin);
+}
 
 // Energy bookkeeping with real masses (J).
 struct Energies {
