@@ -70,20 +70,22 @@ double World::cylinder_height() const {
 
 void World::step(long n) {
   const bool bonds = contacts_.has_bonds() && bond_law.has_value();
-  if (bonds) {
-    if (settings.rotation)
-      step_impl<true, true>(n);
+  const bool rot = settings.rotation;
+  // Clump scenes get their own instantiations, so a sphere scene's step has no clump code.
+  if (!clumps.empty()) {
+    if (bonds)
+      rot ? step_impl<true, true, true>(n) : step_impl<true, false, true>(n);
     else
-      step_impl<true, false>(n);
-  } else {
-    if (settings.rotation)
-      step_impl<false, true>(n);
-    else
-      step_impl<false, false>(n);
+      rot ? step_impl<false, true, true>(n) : step_impl<false, false, true>(n);
+    return;
   }
+  if (bonds)
+    rot ? step_impl<true, true, false>(n) : step_impl<true, false, false>(n);
+  else
+    rot ? step_impl<false, true, false>(n) : step_impl<false, false, false>(n);
 }
 
-template <bool Bonds, bool Rotation>
+template <bool Bonds, bool Rotation, bool WithClumps>
 void World::step_impl(long n) {
   for (long s = 0; s < n; ++s) {
     if (stale_ || 2.0 * max_disp_ > skin_) {
@@ -92,7 +94,7 @@ void World::step_impl(long n) {
       update_wall_lists();  // the ball-ball slots are still valid; only walls came close
     }
     ball_ball_forces<Bonds>();
-    integrate<Rotation>();
+    integrate<Rotation, WithClumps>();
     update_walls();
     ++step_;
     time_ += dt_;
@@ -108,6 +110,7 @@ void World::rebuild() {
     skin_ = 0.4 * *std::min_element(bodies.radius.begin(), bodies.radius.end());
   }
   search_.find_pairs(bodies.pos, bodies.radius, skin_, pairs_, step_threads());
+  if (!clumps.empty()) drop_clump_internal_pairs();
   contacts_.rebuild(pairs_, n);
   pos_at_rebuild_ = bodies.pos;
   max_disp_ = 0.0;
@@ -193,6 +196,7 @@ void World::update_timestep() {
     kr[j] += k_sh * rj * rj + k_bend;
   }
   double dt_min = std::numeric_limits<double>::infinity();
+  const bool with_clumps = !clumps.empty();
   for (std::size_t b = 0; b < n; ++b) {
     const double r = bodies.radius[b];
     const Springs self = ball_ball_springs(ball_law, r, r);
@@ -209,6 +213,11 @@ void World::update_timestep() {
     }
     const double k_t = std::max(kt[b], std::max(self.kn, self.ks)) + k_wall;
     const double k_r = std::max(kr[b], self.ks * r * r) + k_wall * r * r;
+    if (with_clumps && (bodies.flags[b] & kClumpMember)) {
+      kt[b] = k_t;  // summed per clump by clump_timestep
+      kr[b] = k_r;
+      continue;
+    }
     const double m = bodies.mass[b];
     const double inertia = 0.4 * m * r * r;
     if (settings.density_scaling) {
@@ -221,6 +230,7 @@ void World::update_timestep() {
     dt_min = std::min(dt_min, std::sqrt(m / k_t));
     if (settings.rotation) dt_min = std::min(dt_min, std::sqrt(inertia / k_r));
   }
+  if (with_clumps) clump_timestep(kt, kr, dt_min);
   if (settings.density_scaling) {
     if (!(settings.density_scaling_dt > 0.0))
       throw DemError(DemError::Kind::Setup,
@@ -367,7 +377,7 @@ void World::ball_ball_forces() {
   }
 }
 
-template <bool Rotation>
+template <bool Rotation, bool WithClumps>
 void World::integrate() {
   const std::size_t n = bodies.size();
   const std::size_t nw = static_cast<std::size_t>(n_walls());
@@ -461,10 +471,17 @@ void World::integrate() {
         part[k].k += s.kn;
         part[k].f -= fb;
       }
+      const std::uint8_t flag = B.flags[b];
+      if constexpr (WithClumps) {
+        if (flag & kClumpMember) {  // integrate_clumps moves it (gravity acts on the clump)
+          B.force[b] = f;
+          B.torque[b] = t;
+          continue;
+        }
+      }
       if (gravity) f += g * B.mass[b];
       B.force[b] = f;
       B.torque[b] = t;
-      const std::uint8_t flag = B.flags[b];
       Vec3 vn = v;
       if (!(flag & kFixTranslation)) {
         Vec3 fd = f;
@@ -507,6 +524,7 @@ void World::integrate() {
       << " of its radius; lower the wall speed, the servo gain or the timestep safety factor";
     throw DemError(DemError::Kind::Overlap, s.str());
   }
+  if constexpr (WithClumps) max_d2 = std::max(max_d2, integrate_clumps(Rotation));
   max_disp_ = std::sqrt(max_d2);
 }
 
@@ -574,6 +592,7 @@ long World::install_bonds(double bond_gap) {
   // Candidate pairs must reach the bond gap even when it exceeds the skin.
   if (bond_gap >= skin_) {
     search_.find_pairs(bodies.pos, bodies.radius, bond_gap * 1.01, pairs_, step_threads());
+    if (!clumps.empty()) drop_clump_internal_pairs();
     contacts_.rebuild(pairs_, bodies.size());
     pos_at_rebuild_ = bodies.pos;
     max_disp_ = 0.0;
@@ -616,9 +635,16 @@ long World::bonds_intact() const {
 double World::unbalanced_force_ratio() const {
   double net = 0.0, contact = 0.0;
   long nc = 0;
+  std::size_t free_bodies = bodies.size();
   for (std::size_t b = 0; b < bodies.size(); ++b) {
-    if (bodies.flags[b] & kFixTranslation) continue;
+    if (bodies.flags[b] & (kFixTranslation | kClumpMember)) continue;
     net += norm(bodies.force[b]);
+  }
+  if (!clumps.empty()) {  // a clump counts as one body with its net force
+    free_bodies += clumps.size();
+    for (std::size_t b = 0; b < bodies.size(); ++b) free_bodies -= (bodies.flags[b] & kClumpMember) ? 1 : 0;
+    for (std::size_t k = 0; k < clumps.size(); ++k)
+      if (!(clumps.flags[k] & kFixTranslation)) net += norm(clumps.force[k]);
   }
   for (std::size_t c = 0; c < contacts_.size(); ++c) {
     const double m = norm(contacts_.force[c]);
@@ -628,7 +654,7 @@ double World::unbalanced_force_ratio() const {
     }
   }
   if (nc == 0 || contact == 0.0) return net > 0.0 ? 1.0 : 0.0;
-  return (net / static_cast<double>(bodies.size())) / (contact / static_cast<double>(nc));
+  return (net / static_cast<double>(free_bodies)) / (contact / static_cast<double>(nc));
 }
 
 Energies World::energies() const {
@@ -637,12 +663,23 @@ Energies World::energies() const {
   Energies e;
   const double h = 0.5 * dt_;
   for (std::size_t b = 0; b < bodies.size(); ++b) {
+    if (bodies.flags[b] & kClumpMember) continue;  // counted with its clump below
     const double m = bodies.mass[b], r = bodies.radius[b];
     Vec3 v = bodies.vel[b], w = bodies.omega[b];
     if (!(bodies.flags[b] & kFixTranslation)) v -= bodies.force[b] * (bodies.inv_mass[b] * h);
     if (settings.rotation && !(bodies.flags[b] & kFixRotation))
       w -= bodies.torque[b] * (bodies.inv_inertia[b] * h);
     e.kinetic += 0.5 * m * norm2(v) + 0.5 * 0.4 * m * r * r * norm2(w);
+  }
+  for (std::size_t k = 0; k < clumps.size(); ++k) {
+    Vec3 v = clumps.vel[k], L = clumps.ang_mom[k];
+    if (!(clumps.flags[k] & kFixTranslation)) v -= clumps.force[k] * (clumps.inv_mass[k] * h);
+    if (settings.rotation && !(clumps.flags[k] & kFixRotation)) L -= clumps.torque[k] * h;
+    const Vec3 Lb = rotate_inverse(clumps.orient[k], L);
+    const Vec3 iv = clumps.inv_inertia[k], I = clumps.inertia[k];
+    const Vec3 wb{Lb.x * iv.x, Lb.y * iv.y, Lb.z * iv.z};
+    e.kinetic += 0.5 * clumps.mass[k] * norm2(v) +
+                 0.5 * (I.x * wb.x * wb.x + I.y * wb.y * wb.y + I.z * wb.z * wb.z);
   }
   const bool bonds = contacts_.has_bonds() && bond_law.has_value();
   for (std::size_t c = 0; c < contacts_.size(); ++c) {

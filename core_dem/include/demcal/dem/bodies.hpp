@@ -1,5 +1,5 @@
-// The bodies of a scene as field arrays (structure of arrays): spheres now, with room for
-// clump members later (a clump is a rigid set of spheres sharing one body's motion).
+// The bodies of a scene as field arrays (structure of arrays): spheres, some of which may be
+// members of rigid clumps (a clump moves its members; see clumps.hpp).
 #pragma once
 
 #include <cstddef>
@@ -15,6 +15,7 @@ enum BodyFlags : std::uint8_t {
   kFree = 0,
   kFixTranslation = 1,
   kFixRotation = 2,
+  kClumpMember = 4,  // moved by its clump (World::clumps), never integrated on its own
 };
 
 struct Bodies {

@@ -11,6 +11,7 @@
 
 #include "demcal/dem/ball_contacts.hpp"
 #include "demcal/dem/bodies.hpp"
+#include "demcal/dem/clumps.hpp"
 #include "demcal/dem/contact_law.hpp"
 #include "demcal/dem/errors.hpp"
 #include "demcal/dem/neighbor_search.hpp"
@@ -60,6 +61,7 @@ struct Energies {
 class World {
  public:
   Bodies bodies;
+  Clumps clumps;  // empty for sphere scenes (which then run a step without clump work)
   std::vector<PlaneWall> planes;
   std::optional<CylinderWall> cylinder;
   LinearLaw ball_law;
@@ -68,6 +70,17 @@ class World {
 
   // Advances n steps. Throws DemError (the state is then that of the failing step).
   void step(long n = 1);
+
+  // Adds a rigid clump: the shape's spheres become bodies (flag kClumpMember) placed so the
+  // union's centroid is at `centroid` and the shape frame is turned by `orientation` (shape
+  // -> world). `props` must be union_properties(shape) (computed once per shape and reused).
+  // Contacts between members of one clump are never formed. Returns the clump index.
+  std::size_t add_clump(const ClumpShape& shape, const UnionProperties& props, double density,
+                        const Vec3& centroid, const Quat& orientation, const Vec3& v = {},
+                        const Vec3& w = {}, std::uint8_t flag = kFree);
+  // Resizes clump k to `s` times the shape it was added with (radius expansion): member radii
+  // and offsets scale by s, mass by s^3, inertia by s^5. Call invalidate() afterwards.
+  void set_clump_scale(std::size_t k, double s);
 
   // Bonds every ball-ball pair with gap <= bond_gap, with zero initial bond force and moment.
   // Requires bond_law. Returns the number of new bonds.
@@ -103,7 +116,7 @@ class World {
   double cylinder_height() const;
 
  private:
-  template <bool Bonds, bool Rotation>
+  template <bool Bonds, bool Rotation, bool WithClumps>
   void step_impl(long n);
   void rebuild();
   void update_timestep();
@@ -111,8 +124,16 @@ class World {
   void update_slot_damping();
   template <bool Bonds>
   void ball_ball_forces();
-  template <bool Rotation>
+  template <bool Rotation, bool WithClumps>
   void integrate();
+  // Sums member forces and torques onto each clump (member order), integrates the clumps
+  // (orientation in the principal frame) and moves their members. Returns the largest
+  // squared member displacement since the last rebuild.
+  double integrate_clumps(bool rotation);
+  void place_members(std::size_t k);
+  void drop_clump_internal_pairs();
+  void clump_timestep(const std::vector<double>& kt, const std::vector<double>& kr,
+                      double& dt_min);
   void update_walls();
 
   BallContacts contacts_;
