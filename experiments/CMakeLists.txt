@@ -1,6 +1,7 @@
 # Laboratory protocols on the engine (triaxial CTC), the macro analysis, studies.
 add_library(demcal_experiments
   src/contact_law_config.cpp
+  src/gravel_clump.cpp
   src/scene.cpp
   src/specimen.cpp
   src/triaxial.cpp

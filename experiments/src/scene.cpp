@@ -121,6 +121,8 @@ Scene parse_scene(const YAML::Node& document, const std::string& source_name,
   s.specimen.fidelity_name = sp.choice_or("fidelity", fidelity_names(), "ci");
   s.specimen.generation_modulus =
       sp.quantity_or("generation_modulus", Dim::Pressure, 100e6, Range::positive());
+  s.specimen.gravel_aspect_ratio =
+      sp.number_or("gravel_aspect_ratio", 1.0, Range::closed(1.0, 3.0));
 
   const io::ConfigNode pr = root.child("protocol");
   s.protocol.confining_pressures =

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "demcal/dem/world.hpp"
+#include "demcal/exp/gravel_clump.hpp"
 #include "demcal/exp/triaxial.hpp"
 
 namespace demcal::exp {
@@ -115,12 +116,32 @@ void add_triaxial_walls(dem::World& w, double radius, double height, const dem::
   w.cylinder = cyl;
 }
 
+void add_specimen_bodies(dem::World& w, const Specimen& spec, double density) {
+  w.bodies.reserve(spec.pos.size());
+  if (spec.clumps.empty()) {
+    for (std::size_t b = 0; b < spec.pos.size(); ++b)
+      w.bodies.add_sphere(spec.pos[b], spec.radius[b], density);
+    return;
+  }
+  const GravelTemplate t = gravel_template(spec.gravel_aspect_ratio);
+  std::size_t next = 0;
+  for (const SpecimenClump& c : spec.clumps) {
+    for (; next < c.first_body; ++next) w.bodies.add_sphere(spec.pos[next], spec.radius[next], density);
+    const dem::UnionProperties p = scaled_props(t, c.volume);
+    const dem::Quat axes_inv{p.axes.w, -p.axes.x, -p.axes.y, -p.axes.z};
+    w.add_clump(scaled_shape(t, c.volume), p, density, c.centroid, c.orient * axes_inv);
+    next += c.members;
+  }
+  for (; next < spec.pos.size(); ++next) w.bodies.add_sphere(spec.pos[next], spec.radius[next], density);
+}
+
 std::string specimen_key(const Scene& s) {
   std::ostringstream k;
   k.precision(17);
   k << s.specimen.grading.name << "|" << s.specimen.fidelity.name << "|" << s.specimen.porosity
     << "|" << s.specimen.generation_friction << "|" << s.specimen.generation_modulus << "|"
     << s.materials.density << "|" << s.numerics.seed << "|" << s.numerics.timestep_safety;
+  if (s.specimen.gravel_aspect_ratio != 1.0) k << "|ar" << s.specimen.gravel_aspect_ratio;
   return k.str();
 }
 
@@ -155,7 +176,17 @@ std::shared_ptr<const Specimen> generate_specimen(const Scene& scene) {
   std::uniform_real_distribution<double> u(0.0, 1.0);
   const double s0 = std::cbrt(0.1 / (1.0 - porosity));
   w.bodies.reserve(diam.size());
-  for (double d : diam) {
+  // Gravel clumps (aspect ratio > 1): particle p is clump clump_of[p], or a ball if -1.
+  const double ar = scene.specimen.gravel_aspect_ratio;
+  const bool shaped = ar != 1.0;
+  std::vector<long> clump_of(diam.size(), -1);
+  GravelTemplate tmpl;
+  if (shaped) tmpl = gravel_template(ar);
+  std::mt19937_64 orient_rng(seed ^ 0xC13D5A7F00D5EEDull);
+  std::normal_distribution<double> gauss(0.0, 1.0);
+  const double d_matrix = *std::min_element(diam.begin(), diam.end());
+  for (std::size_t p = 0; p < diam.size(); ++p) {
+    const double d = diam[p];
     const double r = 0.5 * d;
     const double rr = s0 * r;
     const double reach = std::max(R - rr, 0.0);
@@ -165,14 +196,40 @@ std::shared_ptr<const Specimen> generate_specimen(const Scene& scene) {
       y = (2 * u(rng) - 1) * reach;
     } while (x * x + y * y > reach * reach);
     const double z = rr + (H - 2 * rr) * u(rng);
-    w.bodies.add_sphere({x, y, z}, rr, scene.materials.density);
+    if (shaped && d > d_matrix * (1.0 + 1e-9)) {
+      // Uniform random orientation: a normalised 4-d Gaussian (Marsaglia 1972).
+      const dem::Quat q = dem::normalized(
+          dem::Quat{gauss(orient_rng), gauss(orient_rng), gauss(orient_rng), gauss(orient_rng)});
+      const double v = ball_volume(d);
+      const std::size_t k = w.add_clump(scaled_shape(tmpl, v), scaled_props(tmpl, v),
+                                        scene.materials.density, {x, y, z}, q);
+      w.set_clump_scale(k, s0);
+      clump_of[p] = static_cast<long>(k);
+    } else {
+      w.bodies.add_sphere({x, y, z}, rr, scene.materials.density);
+    }
+  }
+  // Ball index of each particle that is a ball (bodies are added in particle order).
+  std::vector<std::size_t> body_of(diam.size(), 0);
+  {
+    std::size_t b = 0;
+    for (std::size_t p = 0; p < diam.size(); ++p) {
+      body_of[p] = b;
+      b += clump_of[p] < 0 ? 1
+                           : w.clumps.member_start[clump_of[p] + 1] - w.clumps.member_start[clump_of[p]];
+    }
   }
   // Radius expansion in stages, cycling between them.
   const int stages = 20;
   const long cycle_steps = 400;
   for (int k = 1; k <= stages; ++k) {
     const double s = s0 + (1.0 - s0) * static_cast<double>(k) / stages;
-    for (std::size_t b = 0; b < diam.size(); ++b) w.bodies.set_radius(b, 0.5 * diam[b] * s);
+    for (std::size_t p = 0; p < diam.size(); ++p) {
+      if (clump_of[p] >= 0)
+        w.set_clump_scale(static_cast<std::size_t>(clump_of[p]), s);
+      else
+        w.bodies.set_radius(body_of[p], 0.5 * diam[p] * s);
+    }
     w.invalidate();
     w.step(cycle_steps);
   }
@@ -211,8 +268,19 @@ std::shared_ptr<const Specimen> generate_specimen(const Scene& scene) {
   spec->steps = w.step_count();
   spec->pos = w.bodies.pos;
   spec->radius = w.bodies.radius;
+  spec->gravel_aspect_ratio = ar;
   double v_balls = 0.0;
-  for (double r : spec->radius) v_balls += 4.0 / 3.0 * kPi * r * r * r;
+  for (std::size_t b = 0; b < spec->radius.size(); ++b) {
+    if (w.bodies.flags[b] & dem::kClumpMember) continue;
+    const double r = spec->radius[b];
+    v_balls += 4.0 / 3.0 * kPi * r * r * r;
+  }
+  for (std::size_t k = 0; k < w.clumps.size(); ++k) {
+    const dem::Clumps& C = w.clumps;
+    spec->clumps.push_back({C.member[C.member_start[k]], C.member_start[k + 1] - C.member_start[k],
+                            C.pos[k], C.orient[k], C.volume[k]});
+    v_balls += C.volume[k];
+  }
   spec->porosity = 1.0 - v_balls / (kPi * R * R * H);
   // d50 by mass.
   {

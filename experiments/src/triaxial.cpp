@@ -33,9 +33,7 @@ dem::World build_world(const Scene& scene, const Specimen& spec) {
   w.settings.max_overlap_fraction = 1.0;
   w.ball_law = scene.materials.ball_ball;
   add_triaxial_walls(w, spec.cylinder_radius, spec.height, scene.materials.ball_facet);
-  w.bodies.reserve(spec.pos.size());
-  for (std::size_t b = 0; b < spec.pos.size(); ++b)
-    w.bodies.add_sphere(spec.pos[b], spec.radius[b], scene.materials.density);
+  add_specimen_bodies(w, spec, scene.materials.density);
   return w;
 }
 

@@ -62,6 +62,10 @@ struct SpecimenSpec {
   // The packing is made with this ball modulus whatever the test's E*, so one specimen
   // serves every parameter set that keeps grading, porosity, mu_gen and seed.
   double generation_modulus = 100e6;  // Pa
+  // Gravel shape (the paper's Table 3): 1 keeps balls; above 1 every gravel ball (larger than
+  // the level's matrix ball) becomes an equal-volume clump of this L/S (gravel_clump.hpp),
+  // oriented at random (seeded by numerics.seed).
+  double gravel_aspect_ratio = 1.0;
 };
 
 struct Protocol {

@@ -14,12 +14,25 @@
 
 namespace demcal::exp {
 
+// A gravel clump of a specimen: its members are bodies first_body .. first_body + members - 1
+// of pos/radius; the shape is gravel_template(gravel_aspect_ratio) at this union volume.
+struct SpecimenClump {
+  std::size_t first_body = 0;
+  std::size_t members = 0;
+  dem::Vec3 centroid;
+  dem::Quat orient;  // principal frame -> world
+  double volume = 0.0;
+};
+
 struct Specimen {
-  std::vector<dem::Vec3> pos;
+  std::vector<dem::Vec3> pos;  // every sphere, clump members included
   std::vector<double> radius;
+  double gravel_aspect_ratio = 1.0;
+  std::vector<SpecimenClump> clumps;  // empty at aspect ratio 1
   double cylinder_radius = 0.0;     // m; axis through the origin
   double height = 0.0;              // m; bottom platen at z = 0, top at z = height
-  double porosity = 0.0;            // 1 - ball volume / cylinder volume (PFC's, overlaps kept)
+  double porosity = 0.0;  // 1 - solid volume / cylinder volume (PFC's: overlaps between
+                          // bodies kept, overlaps inside a clump counted once)
   double mean_overlap_ratio = 0.0;  // mean overlap / smaller radius over touching pairs
   double d50 = 0.0;                 // m, mass-median diameter
   long steps = 0;                   // DEM steps the generation took
@@ -35,6 +48,9 @@ std::vector<double> sample_diameters(const Grading& grading, const Fidelity& lev
 // The walls of the triaxial cell: plane 0 the bottom platen (z = 0, normal +z), plane 1 the
 // top platen (z = height, normal -z), and the cylinder of the given radius about the z axis
 // (its stress height is the platen gap). Replaces the world's walls.
+// Adds the specimen's spheres and clumps to w in the specimen's body order (at rest).
+void add_specimen_bodies(dem::World& w, const Specimen& spec, double density);
+
 void add_triaxial_walls(dem::World& w, double radius, double height, const dem::LinearLaw& law);
 
 // Expected ball count of the same (no sampling), for tables and tests.
