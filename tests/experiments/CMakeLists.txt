@@ -31,3 +31,5 @@ add_test(NAME dem_run_examples
           -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/dem_run_examples
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/dem_run_examples.cmake)
 set_tests_properties(dem_run_examples PROPERTIES LABELS unit TIMEOUT 300)
+# Gravel clumps of the aspect-ratio study (Table 3 shapes).
+demcal_add_test(NAME test_gravel_clumps SOURCES test_gravel_clumps.cpp LIBS demcal_experiments)
