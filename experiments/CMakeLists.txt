@@ -2,6 +2,9 @@
 add_library(demcal_experiments
   src/contact_law_config.cpp
   src/gravel_clump.cpp
+  src/job_executor.cpp
+  src/sensitivity/influence.cpp
+  src/sensitivity/study.cpp
   src/scene.cpp
   src/specimen.cpp
   src/triaxial.cpp
@@ -30,3 +33,6 @@ target_link_libraries(analyze PRIVATE demcal_experiments demcal_warnings)
 target_sources(demcal_experiments PRIVATE src/dem_scene.cpp)
 add_executable(dem apps/dem.cpp)
 target_link_libraries(dem PRIVATE demcal_experiments demcal_warnings)
+
+add_executable(sensitivity apps/sensitivity.cpp)
+target_link_libraries(sensitivity PRIVATE demcal_experiments demcal_warnings)

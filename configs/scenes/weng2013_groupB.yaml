@@ -24,6 +24,7 @@ specimen:
   porosity: 0.20
   generation_friction: 0.5     # medium loose, the paper's best match
   fidelity: ci
+  gravel_aspect_ratio: 1.0     # L/S of the gravel (Table 3); 1 keeps balls, above 1 equal-volume clumps
 protocol:
   confining_pressures: [0.2 MPa, 0.4 MPa, 0.8 MPa, 1.3 MPa, 1.6 MPa]
   max_axial_strain: 0.15

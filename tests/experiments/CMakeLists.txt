@@ -33,3 +33,10 @@ add_test(NAME dem_run_examples
 set_tests_properties(dem_run_examples PROPERTIES LABELS unit TIMEOUT 300)
 # Gravel clumps of the aspect-ratio study (Table 3 shapes).
 demcal_add_test(NAME test_gravel_clumps SOURCES test_gravel_clumps.cpp LIBS demcal_experiments)
+
+# sensitivity_cli: a two-run study through `sensitivity`, resuming and bad input.
+add_test(NAME sensitivity_cli
+  COMMAND ${CMAKE_COMMAND} -DSENSITIVITY=$<TARGET_FILE:sensitivity> -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
+          -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/sensitivity_cli
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/sensitivity_cli.cmake)
+set_tests_properties(sensitivity_cli PROPERTIES LABELS unit TIMEOUT 300)

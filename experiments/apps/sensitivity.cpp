@@ -1,0 +1,237 @@
+// sensitivity: the one-at-a-time study of the paper's §4 / Table 4. Runs every point of a
+// study (configs/studies/*.yaml) several at once, logging each finished run to
+// <out>/runs.log so a rerun skips what is done, then writes the influence table beside the
+// paper's and the beta / xi curves (Figs. 15-19) as CSV.
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <sstream>
+
+#include "demcal/exp/job_executor.hpp"
+#include "demcal/exp/sensitivity/influence.hpp"
+#include "demcal/exp/sensitivity/study.hpp"
+#include "demcal/io/atomic_file.hpp"
+#include "demcal/io/csv.hpp"
+#include "demcal/io/diagnostics.hpp"
+#include "demcal/io/provenance.hpp"
+
+using namespace demcal;
+using namespace demcal::exp::sensitivity;
+
+namespace {
+
+const char* kUsage =
+    "usage: sensitivity --study FILE [--out DIR] [--parallel N] [--report-only] [--quiet]\n"
+    "  Runs the study's sweeps (resumable: finished runs are read from DIR/runs.log), then\n"
+    "  writes DIR/table4.md, DIR/runs.csv and DIR/fig<N>_<sweep>.csv. DIR defaults to\n"
+    "  sensitivity_<study name>.\n";
+
+std::string fmt(double x, int prec = 3) {
+  if (!std::isfinite(x)) return "nan";
+  std::ostringstream o;
+  o.precision(prec);
+  o << x;
+  return o.str();
+}
+
+std::string mark(const std::string& ours, const std::string& paper) {
+  if (ours == "n/a" || paper.empty()) return "?";
+  return ours == paper ? "agree" : "DIFFER";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::cout << io::version_line("sensitivity") << std::endl;
+  std::string study_file, out_dir;
+  int parallel = 0;
+  bool report_only = false, quiet = false;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto next = [&]() -> std::string {
+      if (i + 1 >= argc) {
+        std::cerr << "sensitivity: " << a << " needs a value\n" << kUsage;
+        std::exit(2);
+      }
+      return argv[++i];
+    };
+    if (a == "--study") study_file = next();
+    else if (a == "--out") out_dir = next();
+    else if (a == "--parallel") {
+      const std::string v = next();
+      try {
+        parallel = std::stoi(v);
+      } catch (...) {
+        parallel = 0;
+      }
+      if (parallel < 1) {
+        std::cerr << "sensitivity: --parallel must be a whole number >= 1, got \"" << v << "\"\n";
+        return 2;
+      }
+    } else if (a == "--report-only") report_only = true;
+    else if (a == "--quiet") quiet = true;
+    else {
+      std::cerr << "sensitivity: unknown argument " << a << "\n" << kUsage;
+      return 2;
+    }
+  }
+  if (study_file.empty()) {
+    std::cerr << kUsage;
+    return 2;
+  }
+  try {
+    const auto t0 = std::chrono::steady_clock::now();
+    const Study st = load_study(study_file);
+    if (out_dir.empty()) out_dir = "sensitivity_" + st.name;
+    if (parallel == 0) parallel = st.parallel;
+    io::ensure_directory(out_dir);
+    const std::string log_file = out_dir + "/runs.log";
+    const std::vector<RunPoint> plan = plan_runs(st);
+
+    // Finished runs from an earlier invocation.
+    std::map<std::string, RunRecord> done;
+    {
+      std::ifstream in(log_file);
+      for (std::string line; std::getline(in, line);)
+        if (auto r = parse_record(line)) done[r->key] = *r;
+    }
+    std::vector<const RunPoint*> todo;
+    for (const RunPoint& p : plan)
+      if (!done.count(p.key)) todo.push_back(&p);
+    std::cout << "study " << st.name << ": " << plan.size() << " runs (" << st.sweeps.size()
+              << " sweeps, seeds";
+    for (long s : st.seeds) std::cout << " " << s;
+    std::cout << ", fidelity " << st.fidelity << ", sigma_3 " << st.sigma_3 / 1e6 << " MPa), "
+              << plan.size() - todo.size() << " already in " << log_file << ", " << todo.size()
+              << " to run, " << parallel << " at once" << std::endl;
+
+    if (!report_only && !todo.empty()) {
+      SpecimenCache cache;
+      std::vector<exp::Job> jobs;
+      for (const RunPoint* p : todo)
+        jobs.push_back([&st, p, &cache] { return format_record(run_point(st, *p, cache)); });
+      std::size_t finished = 0;
+      exp::ExecutorOptions opt;
+      opt.parallel = parallel;
+      opt.on_done = [&](std::size_t k, const std::string& line) {
+        {
+          std::ofstream log(log_file, std::ios::app);
+          log << line << '\n';
+          log.flush();
+          if (!log) throw std::runtime_error("cannot append to " + log_file);
+        }
+        ++finished;
+        const auto r = parse_record(line);
+        if (r) done[r->key] = *r;
+        if (quiet || !r) return;
+        const double el =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        const double eta_s = el / finished * static_cast<double>(todo.size() - finished);
+        std::string what;
+        for (const auto& [path, v] : todo[k]->overrides) what += path + "=" + v + " ";
+        if (what.empty()) what = "base ";
+        std::cout << "[" << finished << "/" << todo.size() << "] " << what << "seed " << r->seed
+                  << ": " << (r->ok ? "ok" : "FAILED") << ", q_f " << fmt(r->q_f / 1e6)
+                  << " MPa, G " << fmt(r->G / 1e6) << " MPa, " << fmt(r->wall_seconds) << " s"
+                  << (r->ok ? "" : " (" + r->failure + ")") << "; elapsed " << fmt(el, 4)
+                  << " s, about " << fmt(eta_s, 3) << " s left" << std::endl;
+      };
+      exp::run_jobs(jobs, opt);
+    }
+
+    // Tables and curves.
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    double run_seconds = 0;
+    long failed = 0, balls = 0;
+    for (const RunPoint& p : plan) {
+      auto it = done.find(p.key);
+      if (it == done.end()) continue;
+      run_seconds += it->second.wall_seconds;
+      failed += it->second.ok ? 0 : 1;
+      balls = std::max(balls, it->second.balls);
+    }
+    std::ostringstream md;
+    md << "# " << st.name << ": influence of micro-parameters on beta and xi (paper Table 4)\n\n";
+    md << "Command: `sensitivity --study " << study_file << " --out " << out_dir << "`";
+    md << " (" << io::version_line("sensitivity") << ")\n\n";
+    md << "Fidelity " << st.fidelity << ", sigma_3 = " << st.sigma_3 / 1e6
+       << " MPa, unload-reload cycles " << (st.cycles ? "on" : "off") << ", seeds";
+    for (long s : st.seeds) md << " " << s;
+    md << "; " << plan.size() << " distinct runs (" << failed << " failed), up to " << balls
+       << " balls; sum of run wall times " << fmt(run_seconds, 4) << " s (runs " << parallel
+       << " at once; this invocation " << fmt(wall, 4) << " s).\n\n";
+    md << "Rule: on the eta_f grid points in [" << st.rule.eta_lo << ", " << st.rule.eta_hi
+       << "] where every run of a sweep has a value, S = mean over eta of (max - min) of the "
+          "seed-mean curves; sigma = seed-to-seed standard deviation pooled over values and "
+          "grid points; R = S / (d_K sigma / sqrt(n_seeds)) with d_K the expected range of K "
+          "standard normals (R ~ 1: noise alone). High if R >= "
+       << st.rule.high << ", Medium if R >= " << st.rule.medium << ", else Low.\n\n";
+    md << "| quantity | parameter | values | ours | R | S | sigma | grid pts | paper | |\n";
+    md << "|---|---|---|---|---|---|---|---|---|---|\n";
+    std::vector<std::vector<double>> run_cols(8);
+    for (int q = 0; q < 2; ++q) {
+      for (std::size_t s = 0; s < st.sweeps.size(); ++s) {
+        const Sweep& w = st.sweeps[s];
+        std::vector<std::vector<const RunRecord*>> rec(w.values.size());
+        for (std::size_t v = 0; v < w.values.size(); ++v)
+          for (long seed : st.seeds) {
+            auto it = done.find(point_key(st, s, v, seed));
+            rec[v].push_back(it == done.end() ? nullptr : &it->second);
+          }
+        const Influence inf = influence(rec, q, st.rule);
+        const std::string paper = q == 0 ? w.paper_beta : w.paper_xi;
+        std::string vals;
+        for (const std::string& v : w.values) vals += (vals.empty() ? "" : ", ") + v;
+        md << "| " << (q == 0 ? "beta (deg)" : "xi") << " | " << w.label << " | " << vals
+           << " | " << inf.level << " | " << fmt(inf.ratio) << " | " << fmt(inf.spread) << " | "
+           << fmt(inf.sigma) << " | " << inf.grid_points << " | "
+           << (paper.empty() ? "-" : paper) << " | " << mark(inf.level, paper) << " |\n";
+        if (q == 1) {  // curves and runs once per sweep
+          const Curves cb = sweep_curves(rec, 0), cx = sweep_curves(rec, 1);
+          std::vector<std::string> header{"eta_f"};
+          std::vector<std::vector<double>> cols{cb.eta};
+          for (std::size_t v = 0; v < w.values.size(); ++v) {
+            std::string tag = w.values[v];
+            for (char& c : tag)
+              if (c == ' ') c = '_';
+            header.insert(header.end(), {"beta_deg_mean_" + tag, "beta_deg_sd_" + tag,
+                                         "xi_mean_" + tag, "xi_sd_" + tag});
+            cols.insert(cols.end(), {cb.mean[v], cb.sd[v], cx.mean[v], cx.sd[v]});
+          }
+          const std::string name = (w.figure ? "fig" + std::to_string(w.figure) + "_" : "") + w.name;
+          if (!cb.eta.empty()) io::write_csv(out_dir + "/" + name + ".csv", header, cols);
+          for (std::size_t v = 0; v < w.values.size(); ++v)
+            for (std::size_t k = 0; k < st.seeds.size(); ++k) {
+              const RunRecord* r = rec[v][k];
+              const double x[8] = {static_cast<double>(s), w.numeric[v],
+                                   static_cast<double>(st.seeds[k]),
+                                   r && r->ok ? 1.0 : 0.0, r ? r->q_f : NAN, r ? r->eps_1_f : NAN,
+                                   r ? r->G : NAN, r ? r->wall_seconds : NAN};
+              for (int c = 0; c < 8; ++c) run_cols[c].push_back(x[c]);
+            }
+        }
+      }
+    }
+    md << "\nSweeps (index in runs.csv): ";
+    for (std::size_t s = 0; s < st.sweeps.size(); ++s)
+      md << s << " " << st.sweeps[s].name << " (" << st.sweeps[s].path << ")"
+         << (s + 1 < st.sweeps.size() ? ", " : ".\n");
+    io::write_csv(out_dir + "/runs.csv",
+                  {"sweep", "value_si", "seed", "ok", "q_f_Pa", "eps_1_f", "G_Pa", "wall_s"},
+                  run_cols);
+    io::write_text_atomic(out_dir + "/table4.md", md.str());
+    std::cout << md.str() << "wrote " << out_dir << "/table4.md, runs.csv and the curve CSVs"
+              << std::endl;
+    return failed > 0 && failed == static_cast<long>(plan.size()) ? 1 : 0;
+  } catch (const io::ConfigError& e) {
+    std::cerr << "sensitivity: " << e.what() << std::endl;
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "sensitivity: " << e.what() << std::endl;
+    return 1;
+  }
+}
