@@ -4,6 +4,7 @@ add_library(demcal_experiments
   src/gravel_clump.cpp
   src/job_executor.cpp
   src/sensitivity/influence.cpp
+  src/sensitivity/morris.cpp
   src/sensitivity/study.cpp
   src/scene.cpp
   src/specimen.cpp

@@ -10,6 +10,7 @@
 #include <map>
 #include <sstream>
 
+#include "demcal/exp/analysis/envelope.hpp"
 #include "demcal/exp/job_executor.hpp"
 #include "demcal/exp/sensitivity/influence.hpp"
 #include "demcal/exp/sensitivity/study.hpp"
@@ -89,7 +90,14 @@ int main(int argc, char** argv) {
     if (parallel == 0) parallel = st.parallel;
     io::ensure_directory(out_dir);
     const std::string log_file = out_dir + "/runs.log";
-    const std::vector<RunPoint> plan = plan_runs(st);
+    std::vector<RunPoint> plan = plan_runs(st);
+    MorrisDesign design;
+    std::size_t morris_first = plan.size();
+    if (st.morris) {
+      design = morris_design(st.morris->factors.size(), st.morris->trajectories,
+                             st.morris->levels, st.morris->seed);
+      for (RunPoint& p : morris_runs(st, design)) plan.push_back(p);
+    }
 
     // Finished runs from an earlier invocation.
     std::map<std::string, RunRecord> done;
@@ -102,13 +110,15 @@ int main(int argc, char** argv) {
     for (const RunPoint& p : plan)
       if (!done.count(p.key)) todo.push_back(&p);
     std::cout << "study " << st.name << ": " << plan.size() << " runs (" << st.sweeps.size()
-              << " sweeps, seeds";
+              << " sweeps, " << (plan.size() - morris_first) << " Morris runs, seeds";
     for (long s : st.seeds) std::cout << " " << s;
     std::cout << ", fidelity " << st.fidelity << ", sigma_3 " << st.sigma_3 / 1e6 << " MPa), "
               << plan.size() - todo.size() << " already in " << log_file << ", " << todo.size()
               << " to run, " << parallel << " at once" << std::endl;
 
+    std::size_t ran = 0;
     if (!report_only && !todo.empty()) {
+      ran = todo.size();
       SpecimenCache cache;
       std::vector<exp::Job> jobs;
       for (const RunPoint* p : todo)
@@ -131,6 +141,7 @@ int main(int argc, char** argv) {
             std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         const double eta_s = el / finished * static_cast<double>(todo.size() - finished);
         std::string what;
+        if (todo[k]->sigma_3 > 0) what += "sigma_3=" + fmt(todo[k]->sigma_3 / 1e6) + " MPa ";
         for (const auto& [path, v] : todo[k]->overrides) what += path + "=" + v + " ";
         if (what.empty()) what = "base ";
         std::cout << "[" << finished << "/" << todo.size() << "] " << what << "seed " << r->seed
@@ -163,15 +174,20 @@ int main(int argc, char** argv) {
     for (long s : st.seeds) md << " " << s;
     md << "; " << plan.size() << " distinct runs (" << failed << " failed), up to " << balls
        << " balls; sum of run wall times " << fmt(run_seconds, 4) << " s (runs " << parallel
-       << " at once; this invocation " << fmt(wall, 4) << " s).\n\n";
+       << " at once; this invocation ran " << ran << " of them in " << fmt(wall, 4)
+       << " s).\n\n";
     md << "Rule: on the eta_f grid points in [" << st.rule.eta_lo << ", " << st.rule.eta_hi
        << "] where every run of a sweep has a value, S = mean over eta of (max - min) of the "
           "seed-mean curves; sigma = seed-to-seed standard deviation pooled over values and "
           "grid points; R = S / (d_K sigma / sqrt(n_seeds)) with d_K the expected range of K "
           "standard normals (R ~ 1: noise alone). High if R >= "
        << st.rule.high << ", Medium if R >= " << st.rule.medium << ", else Low.\n\n";
-    md << "| quantity | parameter | values | ours | R | S | sigma | grid pts | paper | |\n";
-    md << "|---|---|---|---|---|---|---|---|---|---|\n";
+    md << "Check of the rule: R_local normalises at each grid point before averaging (the "
+          "same thresholds); where the two levels differ the effect is confined to part of the "
+          "eta_f range.\n\n";
+    md << "| quantity | parameter | values | ours | R | S | sigma | grid pts | paper | | "
+          "ours (R_local) | R_local |\n";
+    md << "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     std::vector<std::vector<double>> run_cols(8);
     for (int q = 0; q < 2; ++q) {
       for (std::size_t s = 0; s < st.sweeps.size(); ++s) {
@@ -189,7 +205,8 @@ int main(int argc, char** argv) {
         md << "| " << (q == 0 ? "beta (deg)" : "xi") << " | " << w.label << " | " << vals
            << " | " << inf.level << " | " << fmt(inf.ratio) << " | " << fmt(inf.spread) << " | "
            << fmt(inf.sigma) << " | " << inf.grid_points << " | "
-           << (paper.empty() ? "-" : paper) << " | " << mark(inf.level, paper) << " |\n";
+           << (paper.empty() ? "-" : paper) << " | " << mark(inf.level, paper) << " | "
+           << inf.level_local << " | " << fmt(inf.ratio_local) << " |\n";
         if (q == 1) {  // curves and runs once per sweep
           const Curves cb = sweep_curves(rec, 0), cx = sweep_curves(rec, 1);
           std::vector<std::string> header{"eta_f"};
@@ -220,12 +237,86 @@ int main(int argc, char** argv) {
     for (std::size_t s = 0; s < st.sweeps.size(); ++s)
       md << s << " " << st.sweeps[s].name << " (" << st.sweeps[s].path << ")"
          << (s + 1 < st.sweeps.size() ? ", " : ".\n");
+    if (st.morris) {
+      // Per design point: phi, c from the envelope over its pressures (sigma_1f = sigma_3 +
+      // q_f; the servo holds sigma_3 within the protocol's tolerance), G, q_f, beta and xi at
+      // flow_eta from the flow_pressure test.
+      const MorrisSpec& ms = *st.morris;
+      const std::size_t k = ms.factors.size(), np = ms.pressures.size();
+      const char* names[] = {"phi_deg", "c_kPa", "G_MPa", "q_f_MPa", "beta_deg", "xi"};
+      std::vector<std::vector<double>> y(6, std::vector<double>(design.points.size(), NAN));
+      for (std::size_t j = 0; j < design.points.size(); ++j) {
+        std::vector<double> s3, s1;
+        for (std::size_t m = 0; m < np; ++m) {
+          auto it = done.find(plan[morris_first + j * np + m].key);
+          if (it == done.end() || !it->second.ok) continue;
+          const RunRecord& r = it->second;
+          s3.push_back(ms.pressures[m]);
+          s1.push_back(ms.pressures[m] + r.q_f);
+          if (ms.pressures[m] != ms.flow_pressure) continue;
+          y[2][j] = r.G / 1e6;
+          y[3][j] = r.q_f / 1e6;
+          for (std::size_t i = 0; i < r.eta.size(); ++i)
+            if (std::abs(r.eta[i] - ms.flow_eta) < 1e-9) {
+              y[4][j] = r.beta_deg[i];
+              y[5][j] = r.xi[i];
+            }
+        }
+        if (s3.size() >= 2) {
+          const exp::analysis::Envelope e = exp::analysis::fit_envelope(s3, s1);
+          y[0][j] = e.phi_mc * 180.0 / M_PI;
+          y[1][j] = e.c_mc / 1e3;
+        }
+      }
+      std::ostringstream mm;
+      mm << "# " << st.name << ": Morris elementary effects\n\n";
+      mm << "Command: `sensitivity --study " << study_file << " --out " << out_dir << "`\n\n";
+      mm << ms.trajectories << " trajectories, " << ms.levels << " levels, design seed "
+         << ms.seed << ", DEM seed " << st.seeds.front() << ", fidelity " << st.fidelity
+         << ", " << design.points.size() << " design points x " << np
+         << " confining pressures. phi and c: direct Mohr-Coulomb fit over the pressures; "
+            "G, q_f, beta and xi (at eta_f = "
+         << ms.flow_eta << ") from the " << ms.flow_pressure / 1e6
+         << " MPa test. Effects are per unit of each factor's range (low -> high); mu* = mean "
+            "|EE| ranks importance, sigma (standard deviation of EE) large against mu* means "
+            "interaction or non-linearity. A single DEM seed: the effects include seed noise "
+            "(compare the seed-to-seed sigma in table4.md).\n\n";
+      mm << "| output | factor | range | mu* | mu | sigma | n |\n|---|---|---|---|---|---|---|\n";
+      for (int o = 0; o < 6; ++o) {
+        const std::vector<MorrisEffect> ef = morris_effects(design, k, y[o]);
+        for (std::size_t i = 0; i < k; ++i) {
+          const MorrisFactor& f = ms.factors[i];
+          const double unit = f.dim == 0 ? 1.0 : 1e6;
+          mm << "| " << names[o] << " | " << f.name << " | " << fmt(f.low / unit) << " - "
+             << fmt(f.high / unit) << (f.dim == 0 ? "" : " MPa") << " | " << fmt(ef[i].mu_star)
+             << " | " << fmt(ef[i].mu) << " | " << fmt(ef[i].sigma) << " | " << ef[i].n
+             << " |\n";
+        }
+      }
+      io::write_text_atomic(out_dir + "/morris.md", mm.str());
+      std::vector<std::string> header;
+      std::vector<std::vector<double>> cols;
+      for (std::size_t i = 0; i < k; ++i) {
+        header.push_back(ms.factors[i].name + "_unit");
+        std::vector<double> c;
+        for (const auto& x : design.points) c.push_back(x[i]);
+        cols.push_back(c);
+      }
+      for (int o = 0; o < 6; ++o) {
+        header.push_back(names[o]);
+        cols.push_back(y[o]);
+      }
+      io::write_csv(out_dir + "/morris_points.csv", header, cols);
+      std::cout << mm.str();
+    }
     io::write_csv(out_dir + "/runs.csv",
                   {"sweep", "value_si", "seed", "ok", "q_f_Pa", "eps_1_f", "G_Pa", "wall_s"},
                   run_cols);
-    io::write_text_atomic(out_dir + "/table4.md", md.str());
-    std::cout << md.str() << "wrote " << out_dir << "/table4.md, runs.csv and the curve CSVs"
-              << std::endl;
+    if (!st.sweeps.empty()) {
+      io::write_text_atomic(out_dir + "/table4.md", md.str());
+      std::cout << md.str() << "wrote " << out_dir << "/table4.md, runs.csv and the curve CSVs"
+                << std::endl;
+    }
     return failed > 0 && failed == static_cast<long>(plan.size()) ? 1 : 0;
   } catch (const io::ConfigError& e) {
     std::cerr << "sensitivity: " << e.what() << std::endl;

@@ -40,3 +40,5 @@ add_test(NAME sensitivity_cli
           -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/sensitivity_cli
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/sensitivity_cli.cmake)
 set_tests_properties(sensitivity_cli PROPERTIES LABELS unit TIMEOUT 300)
+# The sensitivity study without DEM: executor, log records, influence rule, Morris effects.
+demcal_add_test(NAME test_sensitivity SOURCES test_sensitivity.cpp LIBS demcal_experiments)

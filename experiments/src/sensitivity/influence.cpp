@@ -74,25 +74,40 @@ Influence influence(const std::vector<std::vector<const RunRecord*>>& rec, int q
   std::size_t n_seeds = rec.empty() ? 0 : rec[0].size();
   for (const auto& runs : rec) n_seeds = std::min(n_seeds, runs.size());
   if (use.empty() || n_seeds < 2 || rec.size() < 2) return out;
-  double spread = 0, ss = 0;
+  const double d_k = expected_normal_range(rec.size());
+  double spread = 0, ss = 0, local = 0;
   long dof = 0;
+  std::size_t local_points = 0;
   for (std::size_t i : use) {
-    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo, ss_i = 0;
+    long dof_i = 0;
     for (const auto& runs : rec) {
       double m = 0;
       for (const RunRecord* r : runs) m += values_of(*r, q)[i];
       m /= static_cast<double>(runs.size());
-      for (const RunRecord* r : runs) ss += std::pow(values_of(*r, q)[i] - m, 2);
-      dof += static_cast<long>(runs.size()) - 1;
+      for (const RunRecord* r : runs) ss_i += std::pow(values_of(*r, q)[i] - m, 2);
+      dof_i += static_cast<long>(runs.size()) - 1;
       lo = std::min(lo, m);
       hi = std::max(hi, m);
     }
     spread += hi - lo;
+    ss += ss_i;
+    dof += dof_i;
+    const double sigma_i = std::sqrt(ss_i / static_cast<double>(dof_i));
+    if (sigma_i > 0) {
+      local += (hi - lo) / (d_k * sigma_i / std::sqrt(static_cast<double>(n_seeds)));
+      ++local_points;
+    }
+  }
+  if (local_points > 0) {
+    out.ratio_local = local / static_cast<double>(local_points);
+    out.level_local = out.ratio_local >= rule.high
+                          ? "High"
+                          : (out.ratio_local >= rule.medium ? "Medium" : "Low");
   }
   out.spread = spread / static_cast<double>(use.size());
   out.sigma = std::sqrt(ss / static_cast<double>(dof));
-  const double noise =
-      expected_normal_range(rec.size()) * out.sigma / std::sqrt(static_cast<double>(n_seeds));
+  const double noise = d_k * out.sigma / std::sqrt(static_cast<double>(n_seeds));
   out.ratio = noise > 0 ? out.spread / noise : std::numeric_limits<double>::infinity();
   out.level = out.ratio >= rule.high ? "High" : (out.ratio >= rule.medium ? "Medium" : "Low");
   return out;

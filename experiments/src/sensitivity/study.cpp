@@ -3,6 +3,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -30,10 +31,12 @@ double value_si(const std::string& text) {
   throw std::invalid_argument(why);
 }
 
-std::string join_key(const Study& st, const std::map<std::string, std::string>& ov, long seed) {
+std::string join_key(const Study& st, const std::map<std::string, std::string>& ov, long seed,
+                     double sigma_3 = 0.0) {
   std::ostringstream k;
   k.precision(17);
-  k << "fidelity=" << st.fidelity << "|sigma_3=" << st.sigma_3 << "|cycles=" << st.cycles
+  k << "fidelity=" << st.fidelity << "|sigma_3=" << (sigma_3 > 0 ? sigma_3 : st.sigma_3)
+    << "|cycles=" << st.cycles
     << "|stop=" << st.stop_after_peak;
   for (const auto& [p, v] : ov) k << "|" << p << "=" << v;
   k << "|seed=" << seed;
@@ -78,7 +81,43 @@ Study load_study(const std::string& file) {
   }
   YAML::Node scene_doc;
   if (std::filesystem::exists(st.scene_file)) scene_doc = YAML::LoadFile(st.scene_file);
-  const std::vector<io::ConfigNode> sweeps = root.list("sweeps");
+  if (auto m = root.optional_child("morris")) {
+    MorrisSpec ms;
+    ms.trajectories = static_cast<int>(m->integer_or("trajectories", 4, io::Range::closed(2, 1000)));
+    ms.levels = static_cast<int>(m->integer_or("levels", 4, io::Range::closed(2, 100)));
+    if (ms.levels % 2 != 0) diag.error(m->path_of("levels"), "must be even (Morris' Delta)");
+    ms.seed = static_cast<std::uint64_t>(m->integer_or("seed", 1, io::Range::closed(0, 1e15)));
+    ms.pressures = m->quantity_list("confining_pressures", io::Dim::Pressure, io::Range::positive());
+    if (ms.pressures.size() < 2)
+      diag.error(m->path_of("confining_pressures"), "phi and c need at least two pressures");
+    ms.flow_pressure = m->quantity_or("flow_pressure", io::Dim::Pressure, st.sigma_3,
+                                      io::Range::positive());
+    if (std::find(ms.pressures.begin(), ms.pressures.end(), ms.flow_pressure) == ms.pressures.end())
+      diag.error(m->path_of("flow_pressure"), "must be one of confining_pressures");
+    ms.flow_eta = m->number_or("flow_eta", 0.9, io::Range::closed(0.05, 1.0));
+    const std::vector<io::ConfigNode> fs = m->list("factors");
+    for (std::size_t k = 0; k < fs.size(); ++k) {
+      MorrisFactor f;
+      f.name = fs[k].string("name");
+      f.path = fs[k].string("path");
+      const std::string lo = fs[k].string("low"), hi = fs[k].string("high");
+      f.dim = io::parse_number(lo) ? 0 : static_cast<int>(io::Dim::Pressure);
+      try {
+        f.low = value_si(lo);
+        f.high = value_si(hi);
+      } catch (const std::exception& e) {
+        diag.error(fs[k].path_of("low"), std::string("not a number or pressure: ") + e.what());
+      }
+      if (!(f.high > f.low)) diag.error(fs[k].path_of("high"), "must be above low");
+      if (scene_doc && !f.path.empty() && !io::has_path(scene_doc, f.path))
+        diag.error(fs[k].path_of("path"), "the scene has no value at \"" + f.path + "\"");
+      ms.factors.push_back(f);
+    }
+    if (ms.factors.size() < 2) diag.error(m->path_of("factors"), "at least two factors");
+    st.morris = ms;
+  }
+  const std::vector<io::ConfigNode> sweeps =
+      st.morris ? root.list_or_empty("sweeps") : root.list("sweeps");
   for (std::size_t k = 0; k < sweeps.size(); ++k) {
     const io::ConfigNode& s = sweeps[k];
     Sweep w;
@@ -135,6 +174,34 @@ std::vector<RunPoint> plan_runs(const Study& st) {
         seen[p.key] = true;
         out.push_back(p);
       }
+    }
+  }
+  return out;
+}
+
+std::vector<RunPoint> morris_runs(const Study& st, const MorrisDesign& d) {
+  std::vector<RunPoint> out;
+  const MorrisSpec& ms = *st.morris;
+  for (const std::vector<double>& x : d.points) {
+    std::map<std::string, std::string> ov;
+    for (std::size_t i = 0; i < ms.factors.size(); ++i) {
+      const MorrisFactor& f = ms.factors[i];
+      const double v = f.low + x[i] * (f.high - f.low);
+      std::ostringstream t;
+      t.precision(6);
+      if (f.dim == 0)
+        t << v;
+      else
+        t << io::format_quantity(v, static_cast<io::Dim>(f.dim));
+      ov[f.path] = t.str();
+    }
+    for (double p : ms.pressures) {
+      RunPoint rp;
+      rp.overrides = ov;
+      rp.seed = st.seeds.front();
+      rp.sigma_3 = p;
+      rp.key = join_key(st, ov, rp.seed, p);
+      out.push_back(rp);
     }
   }
   return out;
@@ -224,7 +291,7 @@ RunRecord run_point(const Study& st, const RunPoint& p, SpecimenCache& cache) {
   scene.numerics.seed = p.seed;
   scene.numerics.threads = 1;  // parallel across runs, serial inside one
   TriaxialRequest req;
-  req.sigma_3 = st.sigma_3;
+  req.sigma_3 = p.sigma_3 > 0 ? p.sigma_3 : st.sigma_3;
   req.cycles = st.cycles;
   req.stop_after_peak = st.stop_after_peak;
   try {

@@ -5,6 +5,10 @@
 // spread of about d_K sigma / sqrt(n_seeds) (d_K: expected range of K standard normals), so
 // R = S / (d_K sigma / sqrt(n_seeds)) is ~1 for a parameter without effect. Level: High if
 // R >= rule.high, Medium if R >= rule.medium, else Low.
+// A second, local form normalises at each grid point before averaging: R_local = mean over eta
+// of (max - min)(eta) / (d_K sigma(eta) / sqrt(n_seeds)), sigma(eta) pooled over the values at
+// that point, so a consistent effect where the curves are quiet (small eta_f) is not drowned
+// by the scatter near failure. Same thresholds. Reported beside R as a check of the rule.
 #pragma once
 
 #include <string>
@@ -23,6 +27,8 @@ struct Curves {  // of one sweep and one quantity, on the common grid
 struct Influence {
   std::string level;  // High, Medium, Low, or "n/a" (no common grid point or < 2 seeds)
   double spread = 0, sigma = 0, ratio = 0;
+  std::string level_local = "n/a";
+  double ratio_local = 0;
   std::size_t grid_points = 0;
 };
 

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "demcal/exp/scene.hpp"
+#include "demcal/exp/sensitivity/morris.hpp"
 #include "demcal/exp/specimen.hpp"
 
 namespace demcal::exp::sensitivity {
@@ -44,6 +45,7 @@ struct Study {
   std::vector<Sweep> sweeps;
   InfluenceRule rule;
   int parallel = 2;
+  std::optional<MorrisSpec> morris;  // the `morris:` block, if any
 };
 
 // Throws io::ConfigError listing every problem with its path.
@@ -53,6 +55,7 @@ Study load_study(const std::string& file);
 struct RunPoint {
   std::map<std::string, std::string> overrides;  // path -> YAML text
   long seed = 1;
+  double sigma_3 = 0.0;  // Pa; 0: the study's
   std::string key;  // fidelity, sigma_3, overrides and seed: what a log line is keyed by
 };
 
@@ -60,6 +63,10 @@ struct RunPoint {
 std::vector<RunPoint> plan_runs(const Study& study);
 // The run of sweep s at value v with seed.
 std::string point_key(const Study& study, std::size_t sweep, std::size_t value, long seed);
+
+// The runs of the Morris design: point j of the design at each of the spec's pressures,
+// runs[j * pressures + m], with the study's first seed.
+std::vector<RunPoint> morris_runs(const Study& study, const MorrisDesign& design);
 
 // What a run leaves for the analysis.
 struct RunRecord {
