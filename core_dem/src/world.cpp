@@ -93,8 +93,16 @@ void World::step_impl(long n) {
     } else if (2.0 * (max_disp_ + wall_list_disp_ + wall_drift_) > skin_) {
       update_wall_lists();  // the ball-ball slots are still valid; only walls came close
     }
-    ball_ball_forces<Bonds>();
-    integrate<Rotation, WithClumps>();
+    // On one thread the contact loop adds each slot's force and moments straight onto its
+    // two bodies (slot order, so each body sums in the adjacency order of the gather: the
+    // same additions, bitwise the same result) and the body pass skips the gather.
+    if (step_threads() == 1) {
+      ball_ball_forces<Bonds, true>();
+      integrate<Rotation, WithClumps, true>();
+    } else {
+      ball_ball_forces<Bonds, false>();
+      integrate<Rotation, WithClumps, false>();
+    }
     update_walls();
     ++step_;
     time_ += dt_;
@@ -112,6 +120,8 @@ void World::rebuild() {
   search_.find_pairs(bodies.pos, bodies.radius, skin_, pairs_, step_threads());
   if (!clumps.empty()) drop_clump_internal_pairs();
   contacts_.rebuild(pairs_, n);
+  acc_force_.assign(n, Vec3{});
+  acc_torque_.assign(n, Vec3{});
   pos_at_rebuild_ = bodies.pos;
   max_disp_ = 0.0;
   const std::size_t nw = static_cast<std::size_t>(n_walls());
@@ -248,7 +258,7 @@ void World::update_timestep() {
                    "no finite critical time step: check the contact stiffnesses and masses");
 }
 
-template <bool Bonds>
+template <bool Bonds, bool Scatter>
 void World::ball_ball_forces() {
   const std::size_t nc = contacts_.size();
   const double dt = dt_;
@@ -266,8 +276,12 @@ void World::ball_ball_forces() {
   long bad = std::numeric_limits<long>::max();
   long broken = 0;
 
+  Vec3* acc_f = acc_force_.data();
+  Vec3* acc_t = acc_torque_.data();
+
   const int nt = step_threads();
-#pragma omp parallel for num_threads(nt) schedule(static) reduction(min : bad) reduction(+ : broken)
+#pragma omp parallel for if (!Scatter) num_threads(nt) schedule(static) reduction(min : bad) \
+    reduction(+ : broken)
   for (std::size_t c = 0; c < nc; ++c) {
     const std::uint32_t i = C.i[c], j = C.j[c];
     const Vec3 d = pos[j] - pos[i];
@@ -280,11 +294,15 @@ void World::ball_ball_forces() {
     if (!bonded && dist2 >= rsum * rsum) {
       // Outputs are already zero when the slot was apart last step too (fn > 0 whenever it
       // touched; a bond that held it wrote force or torque, so Bonds clears always).
+      // Scatter adds nothing: the gather's zero terms leave every sum unchanged (a sum
+      // starts at +0 and adding +-0 keeps it).
       if (Bonds || C.fn[c] != 0.0) {
         C.shear[c] = Vec3{};
         C.force[c] = Vec3{};
-        C.torque[2 * c] = Vec3{};
-        C.torque[2 * c + 1] = Vec3{};
+        if constexpr (!Scatter) {
+          C.torque[2 * c] = Vec3{};
+          C.torque[2 * c + 1] = Vec3{};
+        }
         C.fn[c] = 0.0;
       }
       continue;
@@ -357,12 +375,23 @@ void World::ball_ball_forces() {
     }
     const Vec3 nxf = cross(n, f);
     C.force[c] = f;
-    C.torque[2 * c] = nxf * (-ai) - moment_j;
-    C.torque[2 * c + 1] = nxf * (-aj) + moment_j;
+    const Vec3 t_i = nxf * (-ai) - moment_j;
+    const Vec3 t_j = nxf * (-aj) + moment_j;
+    if constexpr (Scatter) {
+      acc_f[i] += f * -1.0;
+      acc_t[i] += t_i;
+      acc_f[j] += f * 1.0;
+      acc_t[j] += t_j;
+    } else {
+      C.torque[2 * c] = t_i;
+      C.torque[2 * c + 1] = t_j;
+    }
     C.fn[c] = fn_lin;
   }
   bonds_broken_ += broken;
   if (bad != std::numeric_limits<long>::max()) {
+    std::fill(acc_force_.begin(), acc_force_.end(), Vec3{});
+    std::fill(acc_torque_.begin(), acc_torque_.end(), Vec3{});
     const std::uint32_t i = C.i[bad], j = C.j[bad];
     const double ri = bodies.radius[i], rj = bodies.radius[j];
     const double overlap = ri + rj - norm(pos[j] - pos[i]);
@@ -377,7 +406,7 @@ void World::ball_ball_forces() {
   }
 }
 
-template <bool Rotation, bool WithClumps>
+template <bool Rotation, bool WithClumps, bool Scatter>
 void World::integrate() {
   const std::size_t n = bodies.size();
   const std::size_t nw = static_cast<std::size_t>(n_walls());
@@ -395,20 +424,26 @@ void World::integrate() {
   long bad = std::numeric_limits<long>::max();
 
   const int nt = step_threads();
-#pragma omp parallel for num_threads(nt) schedule(static) reduction(max                     \
-                                                                    : max_d2) reduction(min \
-                                                                                        : bad)
+#pragma omp parallel for if (!Scatter) num_threads(nt) schedule(static) reduction(max : max_d2) \
+    reduction(min : bad)
   for (std::size_t blk = 0; blk < n_blocks; ++blk) {
     WallPartial* part = wall_partials_.data() + blk * std::max<std::size_t>(nw, 1);
     for (std::size_t w = 0; w < nw; ++w) part[w] = WallPartial{};
     const std::size_t b_end = std::min(n, (blk + 1) * kBlock);
     for (std::size_t b = blk * kBlock; b < b_end; ++b) {
       Vec3 f{}, t{};
-      for (std::uint32_t e = C.adj_start[b]; e < C.adj_start[b + 1]; ++e) {
-        const std::uint32_t a = C.adj[e];
-        const double side = (a & 1u) ? 1.0 : -1.0;  // force is on j; i gets minus it
-        f += C.force[a >> 1] * side;
-        t += C.torque[a];
+      if constexpr (Scatter) {
+        f = acc_force_[b];
+        t = acc_torque_[b];
+        acc_force_[b] = Vec3{};
+        acc_torque_[b] = Vec3{};
+      } else {
+        for (std::uint32_t e = C.adj_start[b]; e < C.adj_start[b + 1]; ++e) {
+          const std::uint32_t a = C.adj[e];
+          const double side = (a & 1u) ? 1.0 : -1.0;  // force is on j; i gets minus it
+          f += C.force[a >> 1] * side;
+          t += C.torque[a];
+        }
       }
       const Vec3 x = B.pos[b];
       const double r = B.radius[b];

@@ -122,9 +122,9 @@ class World {
   void update_timestep();
   void update_wall_lists();
   void update_slot_damping();
-  template <bool Bonds>
+  template <bool Bonds, bool Scatter>
   void ball_ball_forces();
-  template <bool Rotation, bool WithClumps>
+  template <bool Rotation, bool WithClumps, bool Scatter>
   void integrate();
   // Sums member forces and torques onto each clump (member order), integrates the clumps
   // (orientation in the principal frame) and moves their members. Returns the largest
@@ -140,6 +140,9 @@ class World {
   NeighborSearch search_;
   std::vector<std::uint64_t> pairs_;
   std::vector<Vec3> pos_at_rebuild_;
+  // One-thread steps: contact force and moment sums per body, added in slot order by the
+  // contact loop and consumed (and zeroed) by the body pass.
+  std::vector<Vec3> acc_force_, acc_torque_;
   double skin_ = 0.0;
   double dt_ = 0.0;
   double time_ = 0.0;
