@@ -1,5 +1,6 @@
 # Parameter spaces, targets, the objective, Ceres and NLopt drivers, the calibrate program.
 add_library(demcal_calibrate
+  src/best_point_run.cpp
   src/calibration.cpp
   src/calibration_config.cpp
   src/ceres_stage.cpp

@@ -28,6 +28,9 @@ target_compile_definitions(demcal_experiments PRIVATE DEMCAL_SOURCE_CONFIG_DIR="
 add_executable(triaxial apps/triaxial.cpp)
 target_link_libraries(triaxial PRIVATE demcal_experiments demcal_warnings)
 
+add_executable(report apps/report.cpp)
+target_link_libraries(report PRIVATE demcal_io demcal_warnings)
+
 add_executable(analyze apps/analyze.cpp)
 target_link_libraries(analyze PRIVATE demcal_experiments demcal_warnings)
 

@@ -9,6 +9,7 @@ add_library(demcal_io
   src/hdf5_file.cpp
   src/provenance.cpp
   src/range.cpp
+  src/report_runner.cpp
   src/table.cpp
   src/units.cpp
   src/yaml_path.cpp
@@ -16,4 +17,5 @@ add_library(demcal_io
 target_include_directories(demcal_io PUBLIC include ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(demcal_io PUBLIC yaml-cpp hdf5::hdf5 PRIVATE demcal_warnings)
 target_compile_features(demcal_io PUBLIC cxx_std_20)
-target_compile_definitions(demcal_io PRIVATE DEMCAL_YAML_CPP_VERSION="${yaml-cpp_VERSION}")
+target_compile_definitions(demcal_io PRIVATE DEMCAL_YAML_CPP_VERSION="${yaml-cpp_VERSION}"
+                                             DEMCAL_SCRIPTS_DIR="${CMAKE_SOURCE_DIR}/scripts")

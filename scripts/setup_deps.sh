@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
 # Installs the Debian packages demcal needs that are missing; does nothing when all are there.
-# Works as root, uses sudo otherwise.
+# Works as root, uses sudo otherwise. The python packages and chromium are for the reports
+# (scripts/demcal_plots, run with /usr/bin/python3) and their headless-browser test.
 set -euo pipefail
 pkgs=(build-essential cmake git pkg-config libeigen3-dev libceres-dev libnlopt-cxx-dev libhdf5-dev
-      libyaml-cpp-dev libgtest-dev libgmock-dev libbenchmark-dev)
+      libyaml-cpp-dev libgtest-dev libgmock-dev libbenchmark-dev
+      python3 python3-matplotlib python3-h5py python3-yaml chromium)
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -16,4 +16,5 @@ add_subdirectory(io)
 add_subdirectory(experiments)
 if(DEMCAL_BUILD_CALIBRATE)
   add_subdirectory(calibrate)
+  add_subdirectory(reports)  # the browser test runs calibrate too
 endif()

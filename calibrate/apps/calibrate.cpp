@@ -1,6 +1,8 @@
 // calibrate: fits scene parameters to a target (DESIGN.md §8). Reads a calibration config,
 // runs the optimizer strategy on the DEM (or the analytic fake model), logs every evaluation
-// to <out>/log.h5 (resuming from it), and writes summary.yaml and report.md.
+// to <out>/log.h5 (resuming from it), and writes summary.yaml and report.md; then, unless
+// --no-report, reruns the fitted point with cycles into <out>/best and writes the plotted
+// report <out>/report/index.html (io/report_runner; a missing matplotlib only warns).
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -8,6 +10,7 @@
 #include <map>
 #include <string>
 
+#include "demcal/cal/best_point_run.hpp"
 #include "demcal/cal/calibration.hpp"
 #include "demcal/cal/dem_model.hpp"
 #include "demcal/cal/fake_model.hpp"
@@ -16,6 +19,7 @@
 #include "demcal/io/atomic_file.hpp"
 #include "demcal/io/diagnostics.hpp"
 #include "demcal/io/provenance.hpp"
+#include "demcal/io/report_runner.hpp"
 
 namespace fs = std::filesystem;
 using namespace demcal;
@@ -30,12 +34,14 @@ const char* kUsage =
     "usage: calibrate --target NAME [--config FILE] [--fidelity ci|fast|standard|high|full]\n"
     "                 [--seed N] [--out DIR] [--budget N] [--wall-time SECONDS]\n"
     "                 [--optimizer ceres|bobyqa|sbplx|crs2|direct_l] [--model dem|fake]\n"
-    "                 [--quiet] [--check]\n"
+    "                 [--quiet] [--check] [--no-report]\n"
     "  --check: exit 3 unless fitted phi is within 1.0 deg and c within 0.02 MPa of the\n"
     "  target's envelope (the CI calibration check).\n"
     "  --config defaults to configs/calibrations/<target>.yaml; --out to "
     "runs/<target>-<fidelity>.\n"
-    "  Rerun the same command with the same --out to resume: finished evaluations are reused.\n";
+    "  Rerun the same command with the same --out to resume: finished evaluations are reused.\n"
+    "  --no-report: skip the rerun of the fitted point with cycles (<out>/best) and the plotted\n"
+    "  report (<out>/report/index.html, report.md); `report <out>` makes it later.\n";
 
 std::string join_names(const std::vector<std::string>& v) {
   std::string s;
@@ -74,6 +80,7 @@ int run(int argc, char** argv) {
   std::map<std::string, std::string> args;
   bool quiet = false;
   bool check = false;
+  bool make_report = true;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--help" || a == "-h") {
@@ -88,12 +95,16 @@ int run(int argc, char** argv) {
       quiet = true;
       continue;
     }
+    if (a == "--no-report") {
+      make_report = false;
+      continue;
+    }
     static const std::vector<std::string> flags{"--target",    "--config", "--fidelity",
                                                 "--seed",      "--out",    "--budget",
                                                 "--optimizer", "--model",  "--wall-time"};
     if (std::find(flags.begin(), flags.end(), a) == flags.end())
       throw UsageError("unknown option \"" + a + "\" (allowed: " + join_names(flags) +
-                       ", --quiet, --help)");
+                       ", --quiet, --check, --no-report, --help)");
     if (i + 1 >= argc) throw UsageError(a + " needs a value");
     args[a] = argv[++i];
   }
@@ -207,6 +218,20 @@ int run(int argc, char** argv) {
               io::format_quantity(result.best.macro.c, io::Dim::Pressure).c_str(),
               target.c ? io::format_quantity(target.c->value, io::Dim::Pressure).c_str() : "-");
   std::cout << "wrote " << out << "/log.h5, summary.yaml, report.md" << std::endl;
+  if (make_report) {
+    if (config.model == "dem") {
+      try {
+        io::Provenance prov = io::make_provenance("calibrate", argc, argv);
+        std::cout << "rerunning the fitted point with cycles to the final strain -> " << out
+                  << "/best" << std::endl;
+        std::cout << cal::write_best_point_run(out + "/best", config, objective, result, prov);
+      } catch (const std::exception& e) {
+        std::cerr << "calibrate: warning: the rerun of the fitted point failed: " << e.what()
+                  << std::endl;
+      }
+    }
+    io::report_at_end("calibrate", out);
+  }
   if (check) {
     const bool phi_ok =
         target.phi && std::abs(result.best.macro.phi - target.phi->value) * deg <= 1.0;

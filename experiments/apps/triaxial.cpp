@@ -3,6 +3,8 @@
 //            [--fidelity ci] [--seed 1] [--out DIR] [--cycles] [--stop-after-peak] [--quiet]
 //            [--snapshots N]   (particle snapshots every N samples while shearing, with --out:
 //                               DIR/<test>_snapshots.h5 + .xdmf for ParaView)
+//            [--no-report]     (with --out, DIR/report/index.html + report.md with the plots
+//                               are written at the end unless this is given; see `report`)
 // Exit codes: 0 ok, 1 a test failed (unstable run), 2 bad input.
 #include <omp.h>
 #include <unistd.h>
@@ -17,6 +19,7 @@
 #include "demcal/exp/specimen.hpp"
 #include "demcal/exp/triaxial_output.hpp"
 #include "demcal/io/config_node.hpp"
+#include "demcal/io/report_runner.hpp"
 #include "demcal/io/units.hpp"
 
 using namespace demcal;
@@ -27,7 +30,7 @@ int usage(const std::string& why) {
       << "triaxial: " << why << "\n"
       << "usage: triaxial --scene FILE [--confining P]... [--fidelity "
          "ci|fast|standard|high|full] [--seed N] [--set PATH=VALUE]... [--out DIR] [--cycles] "
-         "[--stop-after-peak] [--snapshots N] [--emit-target FILE.yaml] [--quiet]\n";
+         "[--stop-after-peak] [--snapshots N] [--emit-target FILE.yaml] [--no-report] [--quiet]\n";
   return 2;
 }
 }  // namespace
@@ -39,7 +42,7 @@ int main(int argc, char** argv) {
   std::vector<double> pressures;
   long seed = -1;
   int snapshot_every = 0;
-  bool cycles = false, stop_after_peak = false, quiet = false;
+  bool cycles = false, stop_after_peak = false, quiet = false, make_report = true;
   for (int k = 1; k < argc; ++k) {
     const std::string a = argv[k];
     auto value = [&](const char* name) -> std::string {
@@ -80,6 +83,8 @@ int main(int argc, char** argv) {
         stop_after_peak = true;
       else if (a == "--quiet")
         quiet = true;
+      else if (a == "--no-report")
+        make_report = false;
       else if (a == "--confining") {
         const std::string v = value("--confining");
         std::string why;
@@ -152,6 +157,8 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
+  // After the results and the target: a missing python or matplotlib only warns.
+  if (!out_dir.empty() && make_report) io::report_at_end("triaxial", out_dir);
   for (const auto& r : results)
     if (!r.ok) return 1;
   return 0;

@@ -14,7 +14,7 @@ demcal_add_test(NAME test_calibrate
 # It starts from an empty run directory each time: a leftover log would be resumed and the
 # check would pass without running the DEM.
 add_test(NAME calibration_ci_weng2013_groupB
-         COMMAND sh -c "rm -rf '${CMAKE_BINARY_DIR}/runs/calibration_ci' && '$<TARGET_FILE:calibrate>' --config '${CMAKE_SOURCE_DIR}/configs/calibrations/ci.yaml' --target weng2013_groupB --out '${CMAKE_BINARY_DIR}/runs/calibration_ci' --check")
+         COMMAND sh -c "rm -rf '${CMAKE_BINARY_DIR}/runs/calibration_ci' && '$<TARGET_FILE:calibrate>' --config '${CMAKE_SOURCE_DIR}/configs/calibrations/ci.yaml' --target weng2013_groupB --out '${CMAKE_BINARY_DIR}/runs/calibration_ci' --check --no-report")
 set_tests_properties(calibration_ci_weng2013_groupB PROPERTIES LABELS calibration TIMEOUT 900)
 
 # The DEM twin experiment (issue 6): target by `triaxial --emit-target` from known parameters,

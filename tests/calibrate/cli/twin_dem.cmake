@@ -13,7 +13,7 @@ if(NOT rc EQUAL 0)
 endif()
 execute_process(
   COMMAND "${CALIBRATE}" --config "${SOURCE}/configs/calibrations/twin_ci.yaml"
-          --target "${WORK}/twin_groupB.yaml" --out "${WORK}/run" --quiet
+          --target "${WORK}/twin_groupB.yaml" --out "${WORK}/run" --quiet --no-report
   RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "calibrate failed (${rc})")

@@ -12,7 +12,7 @@ file(MAKE_DIRECTORY "${WORK_DIR}")
 
 execute_process(
   COMMAND "${TRIAXIAL}" --scene "${SOURCE_DIR}/configs/scenes/weng2013_groupB.yaml"
-          --fidelity ci --confining 0.4MPa --confining 1.3MPa --cycles --quiet
+          --fidelity ci --confining 0.4MPa --confining 1.3MPa --cycles --quiet --no-report
           --out "${WORK_DIR}/tx"
   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(NOT rc EQUAL 0)

@@ -1,0 +1,30 @@
+# Group A (PI = 0) calibrated like group B (weng2013_groupB.yaml): mu and bond E* fitted to the
+# group-A envelope (q_f at five pressures) and the strain at failure, Ceres LM from Table 1;
+# the second seed gives the seed-to-seed spread of the fitted macro values.
+name: weng2013_groupA
+scene: scenes/weng2013_groupA.yaml
+target: weng2013_groupA
+model: dem
+fidelity: ci
+seeds: [1, 2]
+# As for group B, the truncated ci grading needs the paper's dense generation (mu_gen 0.01) to
+# reach the measured friction angles; see configs/calibrations/ci.yaml.
+fixed:
+  specimen.generation_friction: "0.01"
+parameters:
+  - {path: materials.ball_ball.friction, name: mu, lower: 0.1, upper: 1.0, start: 0.5, scale: linear}
+  - {path: materials.ball_ball.bond.effective_modulus, name: bond_E_star, lower: 0.05 MPa,
+     upper: 5 MPa, start: 0.4 MPa, scale: log}
+# G is reported beside its target, not fitted, for the reason given in weng2013_groupB.yaml.
+weights: {q_f: 1, eps_1_f: 0.2, eps_v_end: 0, G: 0, phi: 0, c: 0}
+optimizer:
+  method: ceres
+  global_stage: none
+  fd_step: 0.05          # unit-cube units: well above the seed noise of q_f at ci fidelity
+  max_iterations: 8
+  function_tolerance: 1.0e-4
+  parameter_tolerance: 1.0e-3
+penalty: 1000
+budget:
+  evaluations: 120
+  wall_time: 12 min
