@@ -246,11 +246,11 @@ def calibration_history(evals, parameters, caption_line, title=""):
             ax.axhline(p["best"] * p["scale"], color="C1", lw=1, ls="--", label="fitted")
             ax.legend(fontsize=7, loc="best")
         if p.get("log"):
-            from matplotlib.ticker import LogFormatter
+            from matplotlib.ticker import FormatStrFormatter
 
             ax.set_yscale("log")
-            ax.yaxis.set_major_formatter(LogFormatter(labelOnlyBase=False))
-            ax.yaxis.set_minor_formatter(LogFormatter(labelOnlyBase=False, minor_thresholds=(2, 1)))
+            ax.yaxis.set_major_formatter(FormatStrFormatter("%.3g"))
+            ax.yaxis.set_minor_formatter(FormatStrFormatter("%.3g"))
         ax.set_ylabel(f"{p['name']}" + (f" ({p['unit']})" if p["unit"] else ""))
         ax.grid(alpha=0.3)
     axes[-1].set_xlabel("evaluation")

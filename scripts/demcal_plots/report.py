@@ -258,11 +258,13 @@ def calibration_page(run_dir, out_dir, target=None):
     name = os.path.basename(os.path.normpath(run_dir))
     cap = figures.caption(name, s.get("fidelity"), seeds, git)
     page = Page(f"Calibration {s.get('calibration')} against {s.get('target')}")
+    logged = float(np.nansum(cal["evaluations"].get("wall_seconds", [])))
     page.para(f"Model {s.get('model')}, fidelity {s.get('fidelity')}, seeds "
               f"{', '.join(map(str, seeds))}; {s.get('evaluations')} evaluations, "
-              f"{s.get('dem_runs')} DEM runs, wall time {fmt(s.get('wall_seconds'), '.0f')} s "
-              f"(of the last process). chi2 {fmt(s.get('chi2'), '.4g')} over {s.get('dof')} "
-              f"degrees of freedom.")
+              f"{s.get('dem_runs')} DEM runs; wall time {fmt(logged, '.0f')} s summed over the "
+              f"logged evaluations ({fmt(s.get('wall_seconds'), '.0f')} s in the last process, "
+              f"which reuses the logged ones when it resumes). chi2 {fmt(s.get('chi2'), '.4g')} "
+              f"over {s.get('dof')} degrees of freedom.")
     if target:
         page.para(f"Target {target['name']}: {target['source']}")
     page.code(cal["log"].get("command_line", ""))
@@ -296,8 +298,9 @@ def calibration_page(run_dir, out_dir, target=None):
             pts.append((3 * t["sigma_3"] + q, q / math.sqrt(3)))
     page.table(["sigma_3 (MPa)", "q_f (MPa)", "target", "eps_1 at q_f (%)", "target",
                 "eps_v end (%)", "target", "G (MPa)", "target"], rows,
-               "'-': not computed at this point (no cycles, or stopped after the peak) or not "
-               "in the target.")
+               "The best evaluation as logged: eps_v end is at the end of that test, which "
+               "stops after the peak when the target needs no more; '-': not computed there "
+               "(G needs cycles) or not in the target.")
     phi, c = env.get("phi", {}).get("fitted"), env.get("c", {}).get("fitted")
     if pts and phi is not None and math.isfinite(phi):
         a, k = figures.dp_from_mc(phi, c)
@@ -313,7 +316,7 @@ def calibration_page(run_dir, out_dir, target=None):
                 "objective and free parameters against the evaluation index")
     stages = s.get("stages", []) or []
     if stages:
-        page.table(["stage", "points", "objective at its end"],
+        page.table(["stage (this process)", "points", "objective at its end"],
                    [[st["method"], st["points"], fmt(st["objective"], ".5g")] for st in stages])
     best = os.path.join(run_dir, "best")
     if os.path.exists(os.path.join(best, "results.h5")):
