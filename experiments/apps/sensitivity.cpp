@@ -1,7 +1,8 @@
 // sensitivity: the one-at-a-time study of the paper's §4 / Table 4. Runs every point of a
 // study (configs/studies/*.yaml) several at once, logging each finished run to
 // <out>/runs.log so a rerun skips what is done, then writes the influence table beside the
-// paper's and the beta / xi curves (Figs. 15-19) as CSV.
+// paper's and the beta / xi curves (Figs. 15-19) as CSV, and (unless --no-report) the plotted
+// page <out>/report/index.html + report.md (io/report_runner; a missing matplotlib only warns).
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -18,6 +19,7 @@
 #include "demcal/io/csv.hpp"
 #include "demcal/io/diagnostics.hpp"
 #include "demcal/io/provenance.hpp"
+#include "demcal/io/report_runner.hpp"
 
 using namespace demcal;
 using namespace demcal::exp::sensitivity;
@@ -25,10 +27,11 @@ using namespace demcal::exp::sensitivity;
 namespace {
 
 const char* kUsage =
-    "usage: sensitivity --study FILE [--out DIR] [--parallel N] [--report-only] [--quiet]\n"
+    "usage: sensitivity --study FILE [--out DIR] [--parallel N] [--report-only] [--no-report]\n"
+    "                   [--quiet]\n"
     "  Runs the study's sweeps (resumable: finished runs are read from DIR/runs.log), then\n"
     "  writes DIR/table4.md, DIR/runs.csv and DIR/fig<N>_<sweep>.csv. DIR defaults to\n"
-    "  sensitivity_<study name>.\n";
+    "  sensitivity_<study name>. --no-report: no plotted page DIR/report/index.html.\n";
 
 std::string fmt(double x, int prec = 3) {
   if (!std::isfinite(x)) return "nan";
@@ -49,7 +52,7 @@ int main(int argc, char** argv) {
   std::cout << io::version_line("sensitivity") << std::endl;
   std::string study_file, out_dir;
   int parallel = 0;
-  bool report_only = false, quiet = false;
+  bool report_only = false, quiet = false, make_report = true;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto next = [&]() -> std::string {
@@ -74,6 +77,7 @@ int main(int argc, char** argv) {
       }
     } else if (a == "--report-only") report_only = true;
     else if (a == "--quiet") quiet = true;
+    else if (a == "--no-report") make_report = false;
     else {
       std::cerr << "sensitivity: unknown argument " << a << "\n" << kUsage;
       return 2;
@@ -317,6 +321,7 @@ int main(int argc, char** argv) {
       std::cout << md.str() << "wrote " << out_dir << "/table4.md, runs.csv and the curve CSVs"
                 << std::endl;
     }
+    if (make_report) io::report_at_end("sensitivity", out_dir);
     return failed > 0 && failed == static_cast<long>(plan.size()) ? 1 : 0;
   } catch (const io::ConfigError& e) {
     std::cerr << "sensitivity: " << e.what() << std::endl;

@@ -6,6 +6,8 @@ Kinds, told apart by the files the programs write:
   triaxial     results.h5 (triaxial); analysis/ when the analysis was run on it
   analysis     analysis.h5 (analyze)
   fidelity     fidelity.csv (the fidelity study; format in figures.fidelity_chart)
+  sensitivity  table4.md or morris.md + runs.csv (sensitivity): its tables, and beta and xi
+               against eta_f of every sweep from the curve CSVs (the paper's Figs. 15-19)
   table        anything else with CSV files (e.g. a sensitivity study until it has its own
                page): each CSV as a table, each PNG found as a figure
 The page goes to OUT (default RUN_DIR/report): index.html, report.md and the PNG/SVG files.
@@ -13,6 +15,7 @@ The page goes to OUT (default RUN_DIR/report): index.html, report.md and the PNG
 import glob
 import math
 import os
+import re
 
 import numpy as np
 
@@ -33,6 +36,8 @@ def kind_of(run_dir):
         return "analysis"
     if has("fidelity.csv"):
         return "fidelity"
+    if (has("table4.md") or has("morris.md")) and has("runs.csv"):
+        return "sensitivity"
     if glob.glob(os.path.join(run_dir, "*.csv")):
         return "table"
     raise ValueError(f"{run_dir}: no demcal output found (results.h5, analysis.h5, log.h5 + "
@@ -357,6 +362,75 @@ def fidelity_page(run_dir, out_dir, csv_path=None):
     return page
 
 
+def _markdown_into(page, text):
+    """The paragraphs and pipe tables of a simple Markdown text (as sensitivity writes it)."""
+    para, table = [], []
+
+    def flush():
+        if para:
+            page.para(" ".join(para))
+            para.clear()
+        if table:
+            rows = [[c.strip() for c in l.strip().strip("|").split("|")] for l in table]
+            body = [r for r in rows[1:] if not all(set(c) <= set("-: ") for c in r)]
+            page.table(rows[0], body)
+            table.clear()
+
+    titles = 0
+    for line in text.splitlines():
+        if line.startswith("#"):
+            flush()
+            level = len(line) - len(line.lstrip("#"))
+            titles += level == 1
+            if level > 1 or titles > 1:  # the first title is the page's
+                page.heading(line.lstrip("#").strip(), min(level + 1, 4))
+            continue
+        if line.startswith("|"):
+            if para:
+                flush()
+            table.append(line)
+        elif not line.strip():
+            flush()
+        else:
+            if table:
+                flush()
+            para.append(line.strip())
+    flush()
+
+
+def sensitivity_page(run_dir, out_dir):
+    texts = []
+    for md in ("table4.md", "morris.md"):
+        if os.path.exists(os.path.join(run_dir, md)):
+            with open(os.path.join(run_dir, md)) as f:
+                texts.append(f.read())
+    text = "\n\n".join(texts)
+    title = next((l[2:] for l in text.splitlines() if l.startswith("# ")), "Sensitivity study")
+    m_fid = re.search(r"Fidelity (\S+),", text)
+    m_seeds = re.search(r"seeds ([0-9 ]+);", text)
+    seeds = [int(x) for x in m_seeds.group(1).split()] if m_seeds else []
+    name = os.path.basename(os.path.normpath(run_dir))
+    cap = figures.caption(name, m_fid.group(1) if m_fid else "?", seeds,
+                          readers.git_of_version_line(text))
+    page = Page(title)
+    _markdown_into(page, text)
+    page.heading("beta and xi against eta_f per sweep (seed means)", 2)
+    for path in sorted(glob.glob(os.path.join(run_dir, "*.csv"))):
+        rows = readers.read_csv(path)
+        tags = [k[len("beta_deg_mean_"):] for k in rows if k.startswith("beta_deg_mean_")]
+        if "eta_f" not in rows or not tags:
+            continue
+        sweep = os.path.basename(path)[:-4]
+        curves = [{"sigma_3": float("nan"),
+                   "label": f"{sweep.split('_', 1)[-1]} = {t.replace('_', ' ')}",
+                   "eta_f": rows["eta_f"], "beta_deg": rows[f"beta_deg_mean_{t}"],
+                   "xi": rows[f"xi_mean_{t}"]} for t in tags]
+        fig = figures.plastic_flow(curves, cap, title=sweep)
+        page.figure(figures.save(fig, os.path.join(out_dir, sweep)),
+                    f"{sweep}: beta (Eq. 7) and xi (Eq. 8) against eta_f, mean over the seeds")
+    return page
+
+
 def table_page(run_dir, out_dir):
     name = os.path.basename(os.path.normpath(run_dir))
     page = Page(f"Results {name}")
@@ -386,6 +460,8 @@ def build(run_dir, out_dir=None, target_file=None):
         page = analysis_page(run_dir, out_dir, target)
     elif kind == "fidelity":
         page = fidelity_page(run_dir, out_dir)
+    elif kind == "sensitivity":
+        page = sensitivity_page(run_dir, out_dir)
     else:
         page = table_page(run_dir, out_dir)
     if kind == "table":

@@ -84,6 +84,43 @@ class FidelityChart(unittest.TestCase):
             figures.fidelity_chart(rows, "caption")
 
 
+SENSITIVITY_MD = """# mini: influence of micro-parameters on beta and xi (paper Table 4)
+
+Command: `sensitivity --study mini.yaml --out x` (demcal sensitivity 0.1.0 (git abc123def456, Release))
+
+Fidelity ci, sigma_3 = 0.8 MPa, unload-reload cycles on, seeds 1 2; 4 distinct runs (0 failed).
+
+| quantity | parameter | values | ours | R | paper | |
+|---|---|---|---|---|---|---|
+| beta (deg) | Friction coefficient (mu) | 0.5, 0.3 | High | 6.1 | Medium | DIFFER |
+"""
+SENSITIVITY_CSV = """eta_f,beta_deg_mean_0.5,beta_deg_sd_0.5,xi_mean_0.5,xi_sd_0.5,beta_deg_mean_0.3,beta_deg_sd_0.3,xi_mean_0.3,xi_sd_0.3
+0.3,60,1,0.001,0.0001,55,1,0.002,0.0001
+0.6,80,1,0.004,0.0002,70,1,0.006,0.0002
+0.9,110,2,0.02,0.001,95,2,0.03,0.001
+"""
+
+
+class SensitivityPage(unittest.TestCase):
+    """The page of a sensitivity output directory (format of experiments/apps/sensitivity.cpp)."""
+
+    def test_page(self):
+        d = os.path.join(WORK, "sensitivity")
+        shutil.rmtree(d, ignore_errors=True)
+        os.makedirs(d)
+        for name, body in (("table4.md", SENSITIVITY_MD), ("fig17_friction.csv", SENSITIVITY_CSV),
+                           ("runs.csv", "sweep,value_si,seed,ok\n0,0.5,1,1\n")):
+            with open(os.path.join(d, name), "w") as f:
+                f.write(body)
+        self.assertEqual(report.kind_of(d), "sensitivity")
+        index, md = report.build(d)
+        self.assertEqual(check_page.check(index), [])
+        with open(md) as f:
+            text = f.read()
+        self.assertIn("| beta (deg) | Friction coefficient (mu) | 0.5, 0.3 | High | 6.1 |", text)
+        self.assertIn("fig17_friction.png", text)
+
+
 class Checker(unittest.TestCase):
     """The checker must find each kind of breakage, else the browser test could not fail."""
 

@@ -12,7 +12,7 @@ file(REMOVE_RECURSE "${WORK_DIR}")
 file(MAKE_DIRECTORY "${WORK_DIR}")
 set(study "${SOURCE_DIR}/configs/studies/table4_mini.yaml")
 
-execute_process(COMMAND "${SENSITIVITY}" --study "${study}" --out "${WORK_DIR}/out"
+execute_process(COMMAND "${SENSITIVITY}" --study "${study}" --out "${WORK_DIR}/out" --no-report
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 message("${out}")
 if(NOT rc EQUAL 0)
@@ -34,7 +34,7 @@ endif()
 
 # A torn line at the end of the log is skipped; the two records are reused.
 file(APPEND "${WORK_DIR}/out/runs.log" "run\tfidelity=ci|torn")
-execute_process(COMMAND "${SENSITIVITY}" --study "${study}" --out "${WORK_DIR}/out"
+execute_process(COMMAND "${SENSITIVITY}" --study "${study}" --out "${WORK_DIR}/out" --no-report
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(NOT rc EQUAL 0 OR NOT out MATCHES "2 already in .* 0 to run")
   message(FATAL_ERROR "resume: exit ${rc}\n${out}\n${err}")
