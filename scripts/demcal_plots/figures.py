@@ -270,7 +270,8 @@ def fidelity_chart(rows, caption_line, title=""):
         err_*     one or more error columns against the reference level, named with their
                   unit: err_q_f_pct, err_phi_deg, err_c_kPa, err_G_pct, ...
         pareto    1 if the row is on the time/error Pareto front, else 0
-    Lines starting with '#' are comments (name the reference level and the command there)."""
+    Lines starting with '#' are comments: name the reference level and the command there; the
+    comments "# git: REV" and "# seeds: 1 2" fill the caption line (report.fidelity_page)."""
     errors = [k for k in rows if k.startswith("err_")]
     if not errors:
         raise ValueError("fidelity CSV: no err_* column")
@@ -291,7 +292,12 @@ def fidelity_chart(rows, caption_line, title=""):
         for w, e, lv, st in zip(wall, err, levels, settings):
             ax.annotate(f"{lv}" + (f" ({st})" if st and st != "default" else ""), (w, e),
                         fontsize=6, xytext=(3, 3), textcoords="offset points")
+        from matplotlib.ticker import FormatStrFormatter
+
         ax.set_xscale("log")
+        ax.xaxis.set_major_formatter(FormatStrFormatter("%g"))
+        ax.xaxis.set_minor_formatter(FormatStrFormatter("%g"))
+        ax.tick_params(axis="x", which="minor", labelsize=6)
         ax.set_xlabel("wall time (s)")
         unit = col.rsplit("_", 1)[-1]
         unit = {"pct": "%"}.get(unit, unit)

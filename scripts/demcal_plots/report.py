@@ -348,7 +348,9 @@ def fidelity_page(run_dir, out_dir, csv_path=None):
     with open(csv_path) as f:
         comments = [l[1:].strip() for l in f if l.startswith("#")]
     name = os.path.basename(os.path.normpath(run_dir))
-    cap = figures.caption(name, "all levels", [], "see CSV header")
+    tagged = dict(c.split(":", 1) for c in comments if c.split(":", 1)[0] in ("git", "seeds"))
+    cap = figures.caption(name, "all levels", tagged.get("seeds", "").split(),
+                          tagged.get("git", "not given").strip())
     page = Page(f"Fidelity levels: run time against error ({name})")
     for c in comments:
         page.para(c)

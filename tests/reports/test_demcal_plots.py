@@ -25,6 +25,8 @@ except ImportError as e:
 from demcal_plots import check_page, figures, readers, report  # noqa: E402
 
 FIDELITY_CSV = """# synthetic fidelity study for the test: reference level high, invented numbers
+# git: 0123456789ab
+# seeds: 1 2
 level,setting,wall_s,err_q_f_pct,err_phi_deg,pareto
 ci,default,2.0,8.0,1.5,1
 fast,default,9.0,4.0,0.8,1
@@ -76,6 +78,8 @@ class FidelityChart(unittest.TestCase):
             text = f.read()
         self.assertIn("fidelity.png", text)
         self.assertIn("| standard | default | 80 | 1 | 0.2 | 1 |", text)
+        with open(os.path.join(out, "fidelity.svg")) as f:
+            self.assertIn("0123456789ab", f.read())  # the caption line names the revision
 
     def test_missing_column_is_an_error(self):
         rows = readers.read_csv(os.path.join(self.dir, "fidelity.csv"))
