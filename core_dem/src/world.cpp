@@ -397,10 +397,11 @@ void World::ball_ball_forces() {
     const double overlap = ri + rj - norm(pos[j] - pos[i]);
     std::ostringstream s;
     s << "excessive overlap at step " << step_ << " (stage " << stage << "): bodies " << i
-      << " (radius " << ri << " m) and " << j << " (radius " << rj << " m) overlap by "
-      << overlap << " m, more than the limit " << overlap_limit(max_frac, ri, rj)
+      << " (radius " << ri << " m) and " << j << " (radius " << rj << " m) overlap by " << overlap
+      << " m, more than the limit " << overlap_limit(max_frac, ri, rj)
       << " m (max_overlap_fraction " << max_frac
-      << " of the mean radius, at most twice that of the smaller radius); lower the timestep safety factor, the loading speed or the servo gain, or raise "
+      << " of the mean radius, at most twice that of the smaller radius); lower the timestep "
+         "safety factor, the loading speed or the servo gain, or raise "
          "the contact stiffness";
     throw DemError(DemError::Kind::Overlap, s.str());
   }
@@ -677,7 +678,8 @@ double World::unbalanced_force_ratio() const {
   }
   if (!clumps.empty()) {  // a clump counts as one body with its net force
     free_bodies += clumps.size();
-    for (std::size_t b = 0; b < bodies.size(); ++b) free_bodies -= (bodies.flags[b] & kClumpMember) ? 1 : 0;
+    for (std::size_t b = 0; b < bodies.size(); ++b)
+      free_bodies -= (bodies.flags[b] & kClumpMember) ? 1 : 0;
     for (std::size_t k = 0; k < clumps.size(); ++k)
       if (!(clumps.flags[k] & kFixTranslation)) net += norm(clumps.force[k]);
   }

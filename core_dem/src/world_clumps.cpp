@@ -24,9 +24,9 @@ inline Vec3 hadamard(const Vec3& a, const Vec3& b) {
 
 }  // namespace
 
-std::size_t World::add_clump(const ClumpShape& shape, const UnionProperties& props,
-                             double density, const Vec3& centroid, const Quat& orientation,
-                             const Vec3& v, const Vec3& w, std::uint8_t flag) {
+std::size_t World::add_clump(const ClumpShape& shape, const UnionProperties& props, double density,
+                             const Vec3& centroid, const Quat& orientation, const Vec3& v,
+                             const Vec3& w, std::uint8_t flag) {
   if (shape.centre.empty() || shape.radius.size() != shape.centre.size())
     throw DemError(DemError::Kind::Setup, "add_clump: a shape needs one radius per member");
   if (!(density > 0.0) || !(props.volume > 0.0))
@@ -56,8 +56,8 @@ std::size_t World::add_clump(const ClumpShape& shape, const UnionProperties& pro
     const Vec3 off = rotate_inverse(props.axes, shape.centre[m] - props.centroid);
     C.unit_offset.push_back(off);
     C.unit_radius.push_back(shape.radius[m]);
-    const std::size_t b = bodies.add_sphere(centroid + rotate(q, off), shape.radius[m], density,
-                                            v, w, static_cast<std::uint8_t>(flag | kClumpMember));
+    const std::size_t b = bodies.add_sphere(centroid + rotate(q, off), shape.radius[m], density, v,
+                                            w, static_cast<std::uint8_t>(flag | kClumpMember));
     C.member.push_back(static_cast<std::uint32_t>(b));
     C.of_body.push_back(static_cast<std::int32_t>(k));
   }
@@ -154,8 +154,9 @@ double World::integrate_clumps(bool rotation) {
   double max_d2 = 0.0;
   long bad = std::numeric_limits<long>::max();
   const int nt = step_threads();
-#pragma omp parallel for num_threads(nt) schedule(static) reduction(max : max_d2) \
-    reduction(min : bad)
+#pragma omp parallel for num_threads(nt) schedule(static) reduction(max                     \
+                                                                    : max_d2) reduction(min \
+                                                                                        : bad)
   for (std::size_t k = 0; k < nk; ++k) {
     const Vec3 X = C.pos[k];
     Vec3 F = g * C.mass[k], T{};
@@ -213,7 +214,8 @@ double World::integrate_clumps(bool rotation) {
     std::ostringstream s;
     s << "non-finite position or velocity at step " << step_ << " (stage " << stage
       << ") for clump " << bad << " (at " << C.pos[bad].x << ", " << C.pos[bad].y << ", "
-      << C.pos[bad].z << "); the run went unstable: lower the timestep safety factor or check "
+      << C.pos[bad].z
+      << "); the run went unstable: lower the timestep safety factor or check "
          "the stiffnesses";
     throw DemError(DemError::Kind::NonFinite, s.str());
   }

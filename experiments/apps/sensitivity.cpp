@@ -62,8 +62,10 @@ int main(int argc, char** argv) {
       }
       return argv[++i];
     };
-    if (a == "--study") study_file = next();
-    else if (a == "--out") out_dir = next();
+    if (a == "--study")
+      study_file = next();
+    else if (a == "--out")
+      out_dir = next();
     else if (a == "--parallel") {
       const std::string v = next();
       try {
@@ -75,9 +77,12 @@ int main(int argc, char** argv) {
         std::cerr << "sensitivity: --parallel must be a whole number >= 1, got \"" << v << "\"\n";
         return 2;
       }
-    } else if (a == "--report-only") report_only = true;
-    else if (a == "--quiet") quiet = true;
-    else if (a == "--no-report") make_report = false;
+    } else if (a == "--report-only")
+      report_only = true;
+    else if (a == "--quiet")
+      quiet = true;
+    else if (a == "--no-report")
+      make_report = false;
     else {
       std::cerr << "sensitivity: unknown argument " << a << "\n" << kUsage;
       return 2;
@@ -98,8 +103,8 @@ int main(int argc, char** argv) {
     MorrisDesign design;
     std::size_t morris_first = plan.size();
     if (st.morris) {
-      design = morris_design(st.morris->factors.size(), st.morris->trajectories,
-                             st.morris->levels, st.morris->seed);
+      design = morris_design(st.morris->factors.size(), st.morris->trajectories, st.morris->levels,
+                             st.morris->seed);
       for (RunPoint& p : morris_runs(st, design)) plan.push_back(p);
     }
 
@@ -178,8 +183,7 @@ int main(int argc, char** argv) {
     for (long s : st.seeds) md << " " << s;
     md << "; " << plan.size() << " distinct runs (" << failed << " failed), up to " << balls
        << " balls; sum of run wall times " << fmt(run_seconds, 4) << " s (runs " << parallel
-       << " at once; this invocation ran " << ran << " of them in " << fmt(wall, 4)
-       << " s).\n\n";
+       << " at once; this invocation ran " << ran << " of them in " << fmt(wall, 4) << " s).\n\n";
     md << "Rule: on the eta_f grid points in [" << st.rule.eta_lo << ", " << st.rule.eta_hi
        << "] where every run of a sweep has a value, S = mean over eta of (max - min) of the "
           "seed-mean curves; sigma = seed-to-seed standard deviation pooled over values and "
@@ -206,11 +210,11 @@ int main(int argc, char** argv) {
         const std::string paper = q == 0 ? w.paper_beta : w.paper_xi;
         std::string vals;
         for (const std::string& v : w.values) vals += (vals.empty() ? "" : ", ") + v;
-        md << "| " << (q == 0 ? "beta (deg)" : "xi") << " | " << w.label << " | " << vals
-           << " | " << inf.level << " | " << fmt(inf.ratio) << " | " << fmt(inf.spread) << " | "
-           << fmt(inf.sigma) << " | " << inf.grid_points << " | "
-           << (paper.empty() ? "-" : paper) << " | " << mark(inf.level, paper) << " | "
-           << inf.level_local << " | " << fmt(inf.ratio_local) << " |\n";
+        md << "| " << (q == 0 ? "beta (deg)" : "xi") << " | " << w.label << " | " << vals << " | "
+           << inf.level << " | " << fmt(inf.ratio) << " | " << fmt(inf.spread) << " | "
+           << fmt(inf.sigma) << " | " << inf.grid_points << " | " << (paper.empty() ? "-" : paper)
+           << " | " << mark(inf.level, paper) << " | " << inf.level_local << " | "
+           << fmt(inf.ratio_local) << " |\n";
         if (q == 1) {  // curves and runs once per sweep
           const Curves cb = sweep_curves(rec, 0), cx = sweep_curves(rec, 1);
           std::vector<std::string> header{"eta_f"};
@@ -223,15 +227,20 @@ int main(int argc, char** argv) {
                                          "xi_mean_" + tag, "xi_sd_" + tag});
             cols.insert(cols.end(), {cb.mean[v], cb.sd[v], cx.mean[v], cx.sd[v]});
           }
-          const std::string name = (w.figure ? "fig" + std::to_string(w.figure) + "_" : "") + w.name;
+          const std::string name =
+              (w.figure ? "fig" + std::to_string(w.figure) + "_" : "") + w.name;
           if (!cb.eta.empty()) io::write_csv(out_dir + "/" + name + ".csv", header, cols);
           for (std::size_t v = 0; v < w.values.size(); ++v)
             for (std::size_t k = 0; k < st.seeds.size(); ++k) {
               const RunRecord* r = rec[v][k];
-              const double x[8] = {static_cast<double>(s), w.numeric[v],
+              const double x[8] = {static_cast<double>(s),
+                                   w.numeric[v],
                                    static_cast<double>(st.seeds[k]),
-                                   r && r->ok ? 1.0 : 0.0, r ? r->q_f : NAN, r ? r->eps_1_f : NAN,
-                                   r ? r->G : NAN, r ? r->wall_seconds : NAN};
+                                   r && r->ok ? 1.0 : 0.0,
+                                   r ? r->q_f : NAN,
+                                   r ? r->eps_1_f : NAN,
+                                   r ? r->G : NAN,
+                                   r ? r->wall_seconds : NAN};
               for (int c = 0; c < 8; ++c) run_cols[c].push_back(x[c]);
             }
         }
@@ -275,9 +284,9 @@ int main(int argc, char** argv) {
       std::ostringstream mm;
       mm << "# " << st.name << ": Morris elementary effects\n\n";
       mm << "Command: `sensitivity --study " << study_file << " --out " << out_dir << "`\n\n";
-      mm << ms.trajectories << " trajectories, " << ms.levels << " levels, design seed "
-         << ms.seed << ", DEM seed " << st.seeds.front() << ", fidelity " << st.fidelity
-         << ", " << design.points.size() << " design points x " << np
+      mm << ms.trajectories << " trajectories, " << ms.levels << " levels, design seed " << ms.seed
+         << ", DEM seed " << st.seeds.front() << ", fidelity " << st.fidelity << ", "
+         << design.points.size() << " design points x " << np
          << " confining pressures. phi and c: direct Mohr-Coulomb fit over the pressures; "
             "G, q_f, beta and xi (at eta_f = "
          << ms.flow_eta << ") from the " << ms.flow_pressure / 1e6
@@ -293,8 +302,7 @@ int main(int argc, char** argv) {
           const double unit = f.dim == 0 ? 1.0 : 1e6;
           mm << "| " << names[o] << " | " << f.name << " | " << fmt(f.low / unit) << " - "
              << fmt(f.high / unit) << (f.dim == 0 ? "" : " MPa") << " | " << fmt(ef[i].mu_star)
-             << " | " << fmt(ef[i].mu) << " | " << fmt(ef[i].sigma) << " | " << ef[i].n
-             << " |\n";
+             << " | " << fmt(ef[i].mu) << " | " << fmt(ef[i].sigma) << " | " << ef[i].n << " |\n";
         }
       }
       io::write_text_atomic(out_dir + "/morris.md", mm.str());

@@ -126,13 +126,15 @@ void add_specimen_bodies(dem::World& w, const Specimen& spec, double density) {
   const GravelTemplate t = gravel_template(spec.gravel_aspect_ratio);
   std::size_t next = 0;
   for (const SpecimenClump& c : spec.clumps) {
-    for (; next < c.first_body; ++next) w.bodies.add_sphere(spec.pos[next], spec.radius[next], density);
+    for (; next < c.first_body; ++next)
+      w.bodies.add_sphere(spec.pos[next], spec.radius[next], density);
     const dem::UnionProperties p = scaled_props(t, c.volume);
     const dem::Quat axes_inv{p.axes.w, -p.axes.x, -p.axes.y, -p.axes.z};
     w.add_clump(scaled_shape(t, c.volume), p, density, c.centroid, c.orient * axes_inv);
     next += c.members;
   }
-  for (; next < spec.pos.size(); ++next) w.bodies.add_sphere(spec.pos[next], spec.radius[next], density);
+  for (; next < spec.pos.size(); ++next)
+    w.bodies.add_sphere(spec.pos[next], spec.radius[next], density);
 }
 
 std::string specimen_key(const Scene& s) {
@@ -215,8 +217,9 @@ std::shared_ptr<const Specimen> generate_specimen(const Scene& scene) {
     std::size_t b = 0;
     for (std::size_t p = 0; p < diam.size(); ++p) {
       body_of[p] = b;
-      b += clump_of[p] < 0 ? 1
-                           : w.clumps.member_start[clump_of[p] + 1] - w.clumps.member_start[clump_of[p]];
+      b += clump_of[p] < 0
+               ? 1
+               : w.clumps.member_start[clump_of[p] + 1] - w.clumps.member_start[clump_of[p]];
     }
   }
   // Radius expansion in stages, cycling between them.

@@ -39,12 +39,9 @@ Exact two_sphere_union(double r, double d) {
   EXPECT_NEAR(v_lens, v_closed, 1e-12 * vs);
   const double ia_lens =
       2.0 * gauss3([&](double z) { return 0.5 * kPi * rho2(z) * rho2(z); }, 0.0, h);
-  const double it_lens = 2.0 * gauss3(
-                                   [&](double z) {
-                                     return 0.25 * kPi * rho2(z) * rho2(z) +
-                                            kPi * rho2(z) * z * z;
-                                   },
-                                   0.0, h);
+  const double it_lens =
+      2.0 * gauss3([&](double z) { return 0.25 * kPi * rho2(z) * rho2(z) + kPi * rho2(z) * z * z; },
+                   0.0, h);
   const double is = 0.4 * vs * r * r;
   return {2 * vs - v_lens, 2 * is - ia_lens, 2 * (is + vs * 0.25 * d * d) - it_lens};
 }
@@ -226,8 +223,8 @@ TEST(ClumpDynamics, CollisionWithSphereConservesMomentum) {
   w.ball_law.effective_modulus = 1e7;
   w.ball_law.friction = 0.4;
   w.add_clump(s, p, 2500.0, {0, 0, 0}, Quat{}, {0, 0, 0}, {0, 0, 0});
-  const std::size_t ball = w.bodies.add_sphere({0.03, 0.004, 0.001}, 0.004, 2500.0,
-                                               {-1.0, 0.0, 0.1}, {0, 0, 5.0});
+  const std::size_t ball =
+      w.bodies.add_sphere({0.03, 0.004, 0.001}, 0.004, 2500.0, {-1.0, 0.0, 0.1}, {0, 0, 5.0});
   auto momenta = [&](Vec3& P, Vec3& L) {
     const Clumps& C = w.clumps;
     // Velocities live at half steps; a fixed-dt leapfrog keeps P exact at any instant.
@@ -287,8 +284,8 @@ TEST(ClumpDynamics, SameResultAtOneAndTwoThreads) {
   };
   const World a = run(1), b = run(2);
   ASSERT_EQ(a.bodies.size(), b.bodies.size());
-  EXPECT_EQ(0, std::memcmp(a.bodies.pos.data(), b.bodies.pos.data(),
-                           a.bodies.size() * sizeof(Vec3)));
+  EXPECT_EQ(0,
+            std::memcmp(a.bodies.pos.data(), b.bodies.pos.data(), a.bodies.size() * sizeof(Vec3)));
   EXPECT_EQ(0, std::memcmp(a.clumps.orient.data(), b.clumps.orient.data(),
                            a.clumps.size() * sizeof(Quat)));
 }

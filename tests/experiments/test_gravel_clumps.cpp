@@ -35,7 +35,8 @@ TEST(GravelTemplate, RodsHaveTheAspectRatioAndLensVolume) {
   EXPECT_NEAR(extent_along_x(t12.shape) / (2 * t12.shape.radius[0]), 1.2, 1e-12);
   EXPECT_NEAR(extent_along_x(t20.shape) / (2 * t20.shape.radius[0]), 2.0, 1e-12);
   const double r = 0.5, d = 0.2;
-  const double v = 2 * 4.0 / 3.0 * kPi * r * r * r - kPi * (4 * r + d) * (2 * r - d) * (2 * r - d) / 12;
+  const double v =
+      2 * 4.0 / 3.0 * kPi * r * r * r - kPi * (4 * r + d) * (2 * r - d) * (2 * r - d) / 12;
   EXPECT_NEAR(t12.props.volume, v, 2e-5 * v);  // column integration, see test_clumps
   // Scaled to a ball's volume.
   const double vb = kPi / 6.0 * 0.012 * 0.012 * 0.012;

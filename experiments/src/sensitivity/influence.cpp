@@ -66,8 +66,8 @@ Influence influence(const std::vector<std::vector<const RunRecord*>>& rec, int q
     bool all = true;
     for (const auto& runs : rec)
       for (const RunRecord* r : runs)
-        all = all && r && r->ok && i < values_of(*r, q).size() &&
-              std::isfinite(values_of(*r, q)[i]);
+        all =
+            all && r && r->ok && i < values_of(*r, q).size() && std::isfinite(values_of(*r, q)[i]);
     if (all) use.push_back(i);
   }
   out.grid_points = use.size();
@@ -101,9 +101,8 @@ Influence influence(const std::vector<std::vector<const RunRecord*>>& rec, int q
   }
   if (local_points > 0) {
     out.ratio_local = local / static_cast<double>(local_points);
-    out.level_local = out.ratio_local >= rule.high
-                          ? "High"
-                          : (out.ratio_local >= rule.medium ? "Medium" : "Low");
+    out.level_local =
+        out.ratio_local >= rule.high ? "High" : (out.ratio_local >= rule.medium ? "Medium" : "Low");
   }
   out.spread = spread / static_cast<double>(use.size());
   out.sigma = std::sqrt(ss / static_cast<double>(dof));

@@ -36,8 +36,7 @@ std::string join_key(const Study& st, const std::map<std::string, std::string>& 
   std::ostringstream k;
   k.precision(17);
   k << "fidelity=" << st.fidelity << "|sigma_3=" << (sigma_3 > 0 ? sigma_3 : st.sigma_3)
-    << "|cycles=" << st.cycles
-    << "|stop=" << st.stop_after_peak;
+    << "|cycles=" << st.cycles << "|stop=" << st.stop_after_peak;
   for (const auto& [p, v] : ov) k << "|" << p << "=" << v;
   k << "|seed=" << seed;
   return k.str();
@@ -61,13 +60,14 @@ Study load_study(const std::string& file) {
   const std::string scene = root.string("scene");
   st.scene_file = (dir / scene).lexically_normal().string();
   if (!scene.empty() && !std::filesystem::exists(st.scene_file))
-    diag.error(root.path_of("scene"), "no scene file \"" + st.scene_file +
-                                          "\" (the path is relative to the study file)");
+    diag.error(root.path_of("scene"),
+               "no scene file \"" + st.scene_file + "\" (the path is relative to the study file)");
   st.fidelity = root.choice_or("fidelity", fidelity_names(), "ci");
   st.sigma_3 = root.quantity("sigma_3", io::Dim::Pressure, io::Range::positive());
   st.cycles = root.boolean_or("cycles", true);
   st.stop_after_peak = root.boolean_or("stop_after_peak", true);
-  for (double s : root.number_list("seeds", io::Range::closed(0, 1e12))) st.seeds.push_back(std::lround(s));
+  for (double s : root.number_list("seeds", io::Range::closed(0, 1e12)))
+    st.seeds.push_back(std::lround(s));
   if (st.seeds.empty()) diag.error(root.path_of("seeds"), "at least one seed is needed");
   st.parallel = static_cast<int>(root.integer_or("parallel", 2, io::Range::closed(1, 256)));
   if (auto r = root.optional_child("influence_rule")) {
@@ -83,15 +83,17 @@ Study load_study(const std::string& file) {
   if (std::filesystem::exists(st.scene_file)) scene_doc = YAML::LoadFile(st.scene_file);
   if (auto m = root.optional_child("morris")) {
     MorrisSpec ms;
-    ms.trajectories = static_cast<int>(m->integer_or("trajectories", 4, io::Range::closed(2, 1000)));
+    ms.trajectories =
+        static_cast<int>(m->integer_or("trajectories", 4, io::Range::closed(2, 1000)));
     ms.levels = static_cast<int>(m->integer_or("levels", 4, io::Range::closed(2, 100)));
     if (ms.levels % 2 != 0) diag.error(m->path_of("levels"), "must be even (Morris' Delta)");
     ms.seed = static_cast<std::uint64_t>(m->integer_or("seed", 1, io::Range::closed(0, 1e15)));
-    ms.pressures = m->quantity_list("confining_pressures", io::Dim::Pressure, io::Range::positive());
+    ms.pressures =
+        m->quantity_list("confining_pressures", io::Dim::Pressure, io::Range::positive());
     if (ms.pressures.size() < 2)
       diag.error(m->path_of("confining_pressures"), "phi and c need at least two pressures");
-    ms.flow_pressure = m->quantity_or("flow_pressure", io::Dim::Pressure, st.sigma_3,
-                                      io::Range::positive());
+    ms.flow_pressure =
+        m->quantity_or("flow_pressure", io::Dim::Pressure, st.sigma_3, io::Range::positive());
     if (std::find(ms.pressures.begin(), ms.pressures.end(), ms.flow_pressure) == ms.pressures.end())
       diag.error(m->path_of("flow_pressure"), "must be one of confining_pressures");
     ms.flow_eta = m->number_or("flow_eta", 0.9, io::Range::closed(0.05, 1.0));

@@ -39,13 +39,13 @@ UnionProperties union_properties(const ClumpShape& shape, int columns = 800);
 // The clump state. Index k runs over clumps; members of k are body indices
 // member[member_start[k] .. member_start[k + 1]).
 struct Clumps {
-  std::vector<Vec3> pos;      // centroid
-  std::vector<Vec3> vel;      // half step
-  std::vector<Vec3> ang_mom;  // world-frame angular momentum (inertial moments), half step
-  std::vector<Vec3> omega;    // world-frame angular velocity, half step
-  std::vector<Vec3> force;    // net force of the current step (contacts + gravity)
-  std::vector<Vec3> torque;   // net torque about the centroid
-  std::vector<Quat> orient;   // principal frame -> world
+  std::vector<Vec3> pos;             // centroid
+  std::vector<Vec3> vel;             // half step
+  std::vector<Vec3> ang_mom;         // world-frame angular momentum (inertial moments), half step
+  std::vector<Vec3> omega;           // world-frame angular velocity, half step
+  std::vector<Vec3> force;           // net force of the current step (contacts + gravity)
+  std::vector<Vec3> torque;          // net torque about the centroid
+  std::vector<Quat> orient;          // principal frame -> world
   std::vector<double> mass;          // real, kg
   std::vector<double> inv_mass;      // inertial (possibly density-scaled)
   std::vector<Vec3> inertia;         // real principal moments, kg m^2
@@ -57,10 +57,10 @@ struct Clumps {
   std::vector<Vec3> unit_principal;  // at scale 1, per unit density
   std::vector<std::uint8_t> flags;   // BodyFlags
   std::vector<std::uint32_t> member_start{0};
-  std::vector<std::uint32_t> member;   // body index of each member
-  std::vector<Vec3> unit_offset;       // member centre - centroid, principal frame, scale 1
-  std::vector<double> unit_radius;     // member radius at scale 1
-  std::vector<std::int32_t> of_body;   // clump of each body (-1: a free sphere); may be short
+  std::vector<std::uint32_t> member;  // body index of each member
+  std::vector<Vec3> unit_offset;      // member centre - centroid, principal frame, scale 1
+  std::vector<double> unit_radius;    // member radius at scale 1
+  std::vector<std::int32_t> of_body;  // clump of each body (-1: a free sphere); may be short
 
   std::size_t size() const { return pos.size(); }
   bool empty() const { return pos.empty(); }

@@ -20,12 +20,12 @@
 namespace demcal::dem {
 
 struct WorldSettings {
-  double local_damping = 0.7;         // alpha; 0.7 for quasi-static work, 0 for dynamics
-  Vec3 gravity{};                     // m/s^2
-  bool rotation = true;               // false: no body rotates (spins never integrated)
-  double fixed_dt = 0.0;              // s; 0 selects the automatic critical step
-  double dt_safety = 0.8;             // global dt = safety * min_i sqrt(m_i / k_i)
-  double skin = 0.0;                  // m; 0 selects 0.4 * smallest radius
+  double local_damping = 0.7;  // alpha; 0.7 for quasi-static work, 0 for dynamics
+  Vec3 gravity{};              // m/s^2
+  bool rotation = true;        // false: no body rotates (spins never integrated)
+  double fixed_dt = 0.0;       // s; 0 selects the automatic critical step
+  double dt_safety = 0.8;      // global dt = safety * min_i sqrt(m_i / k_i)
+  double skin = 0.0;           // m; 0 selects 0.4 * smallest radius
   // Ball-ball overlap guard: a pair stops the run when its overlap exceeds
   // overlap_limit(max_overlap_fraction, ri, rj) below; a ball-wall contact when it exceeds
   // this fraction of the ball radius.
@@ -132,8 +132,7 @@ class World {
   double integrate_clumps(bool rotation);
   void place_members(std::size_t k);
   void drop_clump_internal_pairs();
-  void clump_timestep(const std::vector<double>& kt, const std::vector<double>& kr,
-                      double& dt_min);
+  void clump_timestep(const std::vector<double>& kt, const std::vector<double>& kr, double& dt_min);
   void update_walls();
 
   BallContacts contacts_;

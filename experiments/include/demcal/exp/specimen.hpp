@@ -29,13 +29,13 @@ struct Specimen {
   std::vector<double> radius;
   double gravel_aspect_ratio = 1.0;
   std::vector<SpecimenClump> clumps;  // empty at aspect ratio 1
-  double cylinder_radius = 0.0;     // m; axis through the origin
-  double height = 0.0;              // m; bottom platen at z = 0, top at z = height
-  double porosity = 0.0;  // 1 - solid volume / cylinder volume (PFC's: overlaps between
-                          // bodies kept, overlaps inside a clump counted once)
-  double mean_overlap_ratio = 0.0;  // mean overlap / smaller radius over touching pairs
-  double d50 = 0.0;                 // m, mass-median diameter
-  long steps = 0;                   // DEM steps the generation took
+  double cylinder_radius = 0.0;       // m; axis through the origin
+  double height = 0.0;                // m; bottom platen at z = 0, top at z = height
+  double porosity = 0.0;              // 1 - solid volume / cylinder volume (PFC's: overlaps between
+                                      // bodies kept, overlaps inside a clump counted once)
+  double mean_overlap_ratio = 0.0;    // mean overlap / smaller radius over touching pairs
+  double d50 = 0.0;                   // m, mass-median diameter
+  long steps = 0;                     // DEM steps the generation took
   std::vector<std::string> warnings;
 };
 

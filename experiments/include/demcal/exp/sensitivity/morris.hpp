@@ -13,19 +13,19 @@ namespace demcal::exp::sensitivity {
 
 struct MorrisFactor {
   std::string name;
-  std::string path;   // scene YAML path
+  std::string path;          // scene YAML path
   double low = 0, high = 0;  // SI
-  int dim = 0;        // io::Dim of the value (0: dimensionless)
+  int dim = 0;               // io::Dim of the value (0: dimensionless)
 };
 
 struct MorrisSpec {
   std::vector<MorrisFactor> factors;
   int trajectories = 4;
   int levels = 4;
-  std::uint64_t seed = 1;              // of the design (not of the DEM)
-  std::vector<double> pressures;       // Pa, sigma_3 of the tests of each design point
-  double flow_pressure = 0.8e6;        // Pa, the test whose beta and xi are summarised
-  double flow_eta = 0.9;               // eta_f at which beta and xi are read
+  std::uint64_t seed = 1;         // of the design (not of the DEM)
+  std::vector<double> pressures;  // Pa, sigma_3 of the tests of each design point
+  double flow_pressure = 0.8e6;   // Pa, the test whose beta and xi are summarised
+  double flow_eta = 0.9;          // eta_f at which beta and xi are read
 };
 
 // points[t * (k + 1) + j] in [0, 1]^k, j = 0..k along trajectory t; changed[t * k + i] is the

@@ -18,12 +18,12 @@
 namespace demcal::exp::sensitivity {
 
 struct Sweep {
-  std::string name;    // file-name friendly, e.g. "porosity"
-  std::string label;   // for tables, e.g. "Porosity (n)"
-  std::string path;    // scene YAML path, e.g. "specimen.porosity"
-  std::vector<std::string> values;  // as written in YAML ("0.15", "200 MPa")
-  std::vector<double> numeric;      // the same in SI
-  int figure = 0;                   // the paper's figure number (15..19), 0 if none
+  std::string name;                  // file-name friendly, e.g. "porosity"
+  std::string label;                 // for tables, e.g. "Porosity (n)"
+  std::string path;                  // scene YAML path, e.g. "specimen.porosity"
+  std::vector<std::string> values;   // as written in YAML ("0.15", "200 MPa")
+  std::vector<double> numeric;       // the same in SI
+  int figure = 0;                    // the paper's figure number (15..19), 0 if none
   std::string paper_beta, paper_xi;  // the paper's Table 4 level: High, Medium or Low
 };
 
@@ -56,7 +56,7 @@ struct RunPoint {
   std::map<std::string, std::string> overrides;  // path -> YAML text
   long seed = 1;
   double sigma_3 = 0.0;  // Pa; 0: the study's
-  std::string key;  // fidelity, sigma_3, overrides and seed: what a log line is keyed by
+  std::string key;       // fidelity, sigma_3, overrides and seed: what a log line is keyed by
 };
 
 // Every distinct run of the study; a sweep value written as in the base scene is the base point.
