@@ -41,6 +41,7 @@ struct Options {
   long steps = -1;  // timed steps; -1: 20000 below 10,000 balls, else 5000 (1e8 ball-steps)
   long sample_every = 1000;
   bool morton = false;
+  std::vector<long> guard_every;  // World guards' check interval per case; empty: the default
   std::string csv;
   // --make-pack
   int make_n = 0;
@@ -51,13 +52,15 @@ struct Options {
 const char* kUsage =
     "usage: dem_bench [--quick] [--pack FILE]... [--models linear,linear_pbond]\n"
     "                 [--threads 1,2] [--reps 3] [--warmup 1000] [--steps N]\n"
-    "                 [--sample-every 1000] [--sort morton] [--csv FILE]\n"
+    "                 [--sample-every 1000] [--sort morton] [--guard-every 0,100]\n"
+    "                 [--csv FILE]\n"
     "       dem_bench --make-pack N [--seed S] --out FILE\n"
     "Defaults: the 5,000-ball peers' packing and the 20,000-ball packing in " DEMCAL_BENCH_DATA_DIR
     ",\n"
     "both models, 1 and 2 threads, 3 repetitions (median reported), 1000 warm-up steps,\n"
     "20000 timed steps below 10,000 balls, 5000 above. --quick: 5k only (unless --pack),\n1 "
-    "repetition, 20 + 100 steps.\n";
+    "repetition, 20 + 100 steps. --guard-every: one case per value, the escape and energy guards\n"
+    "checked every N steps (0: off; default: the engine's), to measure what they cost.\n";
 
 std::vector<std::string> split(const std::string& s) {
   std::vector<std::string> out;
@@ -113,6 +116,8 @@ Options parse(int argc, char** argv) {
         std::exit(2);
       }
       o.morton = s == "morton";
+    } else if (a == "--guard-every") {
+      for (const std::string& g : split(need(k))) o.guard_every.push_back(std::stol(g));
     } else if (a == "--csv") {
       o.csv = need(k);
     } else if (a == "--make-pack") {
@@ -270,7 +275,7 @@ double wall_contacts(const dem::World& w) {
 }
 
 Run run_case(const Packing& packing, const std::string& tag, Model model, int threads,
-             const Options& o, long steps) {
+             const Options& o, long steps, long guard_every) {
   omp_set_num_threads(threads);
   const bench::SceneParams q;
   Run r;
@@ -280,6 +285,7 @@ Run run_case(const Packing& packing, const std::string& tag, Model model, int th
   r.threads = threads;
   r.steps = steps;
   dem::World w = bench::make_world(packing, model, q, &r.bonds);
+  if (guard_every >= 0) w.settings.guards.check_every = guard_every;
   w.step(o.warmup);
   r.z_start = w.coordination_number();
   const long rebuilds0 = w.rebuilds();
@@ -348,10 +354,18 @@ int main(int argc, char** argv) {
     print_machine();
     std::vector<Packing> packs;
     std::vector<std::string> tags;
+    std::vector<long> guards;  // per case; -1: the engine's default
+    const std::vector<long> guard_values =
+        o.guard_every.empty() ? std::vector<long>{-1} : o.guard_every;
     for (const std::string& f : o.packs) {
-      packs.push_back(bench::read_packing(f));
-      if (o.morton) bench::morton_sort(packs.back());
-      tags.push_back(f.substr(f.find_last_of('/') + 1));
+      const Packing pack = bench::read_packing(f);
+      for (long g : guard_values) {
+        packs.push_back(pack);
+        if (o.morton) bench::morton_sort(packs.back());
+        tags.push_back(f.substr(f.find_last_of('/') + 1) +
+                       (g >= 0 ? "@guard_every=" + std::to_string(g) : ""));
+        guards.push_back(g);
+      }
       std::cout << "packing " << f << ": " << packs.back().size() << " balls, porosity "
                 << fmt("%.4f", packs.back().porosity()) << (o.morton ? ", Morton-sorted" : "")
                 << "\n";
@@ -367,7 +381,7 @@ int main(int argc, char** argv) {
         for (Model m : o.models)
           for (int t : o.threads) {
             const long steps = o.steps > 0 ? o.steps : (packs[p].size() < 10000 ? 20000 : 5000);
-            Run r = run_case(packs[p], tags[p], m, t, o, steps);
+            Run r = run_case(packs[p], tags[p], m, t, o, steps, guards[p]);
             r.rep = rep;
             std::printf(
                 "RUN pack=%s N=%zu model=%s threads=%d rep=%d steps=%ld wall_s=%.4f "

@@ -2,6 +2,7 @@
 add_library(demcal_core_dem
   src/ball_contacts.cpp
   src/bodies.cpp
+  src/guards.cpp
   src/neighbor_search.cpp
   src/world.cpp
   src/world_clumps.cpp

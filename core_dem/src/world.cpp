@@ -106,6 +106,7 @@ void World::step_impl(long n) {
     update_walls();
     ++step_;
     time_ += dt_;
+    guards_.after_step(*this);
   }
 }
 
@@ -650,6 +651,7 @@ long World::install_bonds(double bond_gap) {
   }
   update_timestep();
   update_slot_damping();
+  guards_.reset_energy();
   return added;
 }
 

@@ -120,16 +120,18 @@ TriaxialResult run_triaxial(const Scene& scene, const TriaxialRequest& req,
     set_servo(w.planes[0].servo, true, sigma_3, pr.servo_gain, vmax);
     set_servo(w.planes[1].servo, true, sigma_3, pr.servo_gain, vmax);
     set_servo(w.cylinder->servo, true, sigma_3, pr.servo_gain, vmax);
-    const long max_consolidation = 400000;
+    const long consolidation_start = w.step_count();
     long held = 0;
     bool converged = false;
-    while (w.step_count() < max_consolidation) {
+    double worst_err = 0.0, ufr = 0.0;
+    while (w.step_count() - consolidation_start < pr.consolidation_max_steps) {
       w.step(pr.sample_every);
       const double e0 = std::abs(w.planes[0].stress / sigma_3 - 1);
       const double e1 = std::abs(w.planes[1].stress / sigma_3 - 1);
       const double e2 = std::abs(w.cylinder->stress / sigma_3 - 1);
-      const bool ok = std::max({e0, e1, e2}) < pr.consolidation_tolerance &&
-                      w.unbalanced_force_ratio() < pr.consolidation_ufr;
+      worst_err = std::max({e0, e1, e2});
+      ufr = w.unbalanced_force_ratio();
+      const bool ok = worst_err < pr.consolidation_tolerance && ufr < pr.consolidation_ufr;
       held = ok ? held + 1 : 0;
       progress("consolidation", 0.0, axial_stress(w) - w.cylinder->stress);
       if (held >= 3) {
@@ -139,9 +141,16 @@ TriaxialResult run_triaxial(const Scene& scene, const TriaxialRequest& req,
     }
     if (!converged) {
       std::ostringstream m;
-      m << "consolidation to " << sigma_3 / 1e6 << " MPa did not converge in " << max_consolidation
-        << " steps (axial " << axial_stress(w) / 1e6 << " MPa, radial " << w.cylinder->stress / 1e6
-        << " MPa); raise protocol.servo_gain or protocol.consolidation_tolerance";
+      m << "servo: consolidation to " << sigma_3 / 1e6 << " MPa did not converge in "
+        << pr.consolidation_max_steps << " steps (stage consolidation, step " << w.step_count()
+        << "): bottom platen " << w.planes[0].stress / 1e6 << " MPa, top platen "
+        << w.planes[1].stress / 1e6 << " MPa, cylinder " << w.cylinder->stress / 1e6
+        << " MPa, worst error " << 100 * worst_err << " % (tolerance "
+        << 100 * pr.consolidation_tolerance << " %), unbalanced-force ratio " << ufr
+        << " (tolerance " << pr.consolidation_ufr << "); raise protocol.servo_gain (now "
+        << pr.servo_gain
+        << ") or protocol.consolidation_max_steps, or loosen "
+           "protocol.consolidation_tolerance / protocol.consolidation_ufr";
       throw dem::DemError(dem::DemError::Kind::Servo, m.str());
     }
 
@@ -152,6 +161,12 @@ TriaxialResult run_triaxial(const Scene& scene, const TriaxialRequest& req,
     const double r0 = w.cylinder->radius;
     const double v_platen = 0.5 * eps_dot * h0;
     w.planes[0].servo.enabled = w.planes[1].servo.enabled = false;
+    // The lateral servo must follow the specimen: stop if it stays 10 % off its target for
+    // longer than it takes to shear 1 % axial strain (the run would no longer be drained at
+    // sigma_3; the 1 % goal is checked on the series).
+    w.cylinder->servo.tolerance = 0.1;
+    w.cylinder->servo.max_steps_off =
+        std::max(20000L, static_cast<long>(0.01 / (eps_dot * w.dt())));
     auto set_platens = [&](double sign) {
       w.planes[0].speed = sign * v_platen;
       w.planes[1].speed = sign * v_platen;

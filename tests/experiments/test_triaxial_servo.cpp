@@ -16,7 +16,8 @@ namespace {
 // the highest pressure of the paper.
 void expect_servo_holds(double sigma_3) {
   const Scene scene = testing::group_b();
-  const TriaxialResult res = run_triaxial(scene, {.sigma_3 = sigma_3}, testing::cached_specimen(scene));
+  const TriaxialResult res =
+      run_triaxial(scene, {.sigma_3 = sigma_3}, testing::cached_specimen(scene));
   ASSERT_TRUE(res.ok) << res.failure;
   const TriaxialSeries& s = res.series;
   ASSERT_GT(s.size(), 100u);
@@ -35,13 +36,18 @@ void expect_servo_holds(double sigma_3) {
   }
   EXPECT_GT(checked, 100u);
   EXPECT_NEAR(worst, res.summary.sigma_3_max_error, 1e-12);  // the summary measures the same
-  std::printf("sigma_3 %.1f MPa: %zu samples, worst sigma_3 error %.3f %%, q_f %.3f MPa, %ld "
-              "steps\n",
-              sigma_3 / 1e6, s.size(), 100 * worst, res.summary.q_f / 1e6, res.summary.steps);
+  std::printf(
+      "sigma_3 %.1f MPa: %zu samples, worst sigma_3 error %.3f %%, q_f %.3f MPa, %ld "
+      "steps\n",
+      sigma_3 / 1e6, s.size(), 100 * worst, res.summary.q_f / 1e6, res.summary.steps);
 }
 
-TEST(TriaxialServo, HoldsSigma3WithinOnePercentAt0_2MPa) { expect_servo_holds(0.2e6); }
-TEST(TriaxialServo, HoldsSigma3WithinOnePercentAt1_6MPa) { expect_servo_holds(1.6e6); }
+TEST(TriaxialServo, HoldsSigma3WithinOnePercentAt0_2MPa) {
+  expect_servo_holds(0.2e6);
+}
+TEST(TriaxialServo, HoldsSigma3WithinOnePercentAt1_6MPa) {
+  expect_servo_holds(1.6e6);
+}
 
 // Reference: the target sigma_3 at the end of isotropic consolidation, within 0.5 %. The
 // series starts after the first sampling interval of shearing, so its first sample is the
@@ -50,18 +56,36 @@ TEST(TriaxialServo, HoldsSigma3WithinOnePercentAt1_6MPa) { expect_servo_holds(1.
 TEST(TriaxialServo, ConsolidationReachesSigma3WithinHalfAPercent) {
   const Scene scene = testing::group_b({{"protocol.max_axial_strain", "0.003"}});
   const double target = 0.8e6;
-  const TriaxialResult res = run_triaxial(scene, {.sigma_3 = target}, testing::cached_specimen(scene));
+  const TriaxialResult res =
+      run_triaxial(scene, {.sigma_3 = target}, testing::cached_specimen(scene));
   ASSERT_TRUE(res.ok) << res.failure;
   const TriaxialSeries& s = res.series;
   ASSERT_GE(s.size(), 3u);
   EXPECT_LT(s.eps_1[0], 1e-4);  // still the consolidated state, to the stiffness x 1e-4
-  std::printf("first samples: eps_1 %.3g %.3g %.3g, sigma_1/target %.5f %.5f %.5f, "
-              "sigma_3/target %.5f %.5f %.5f\n",
-              s.eps_1[0], s.eps_1[1], s.eps_1[2], s.sigma_1[0] / target, s.sigma_1[1] / target,
-              s.sigma_1[2] / target, s.sigma_3[0] / target, s.sigma_3[1] / target,
-              s.sigma_3[2] / target);
+  std::printf(
+      "first samples: eps_1 %.3g %.3g %.3g, sigma_1/target %.5f %.5f %.5f, "
+      "sigma_3/target %.5f %.5f %.5f\n",
+      s.eps_1[0], s.eps_1[1], s.eps_1[2], s.sigma_1[0] / target, s.sigma_1[1] / target,
+      s.sigma_1[2] / target, s.sigma_3[0] / target, s.sigma_3[1] / target, s.sigma_3[2] / target);
   EXPECT_NEAR(s.sigma_3[0] / target, 1.0, 0.005);
   EXPECT_NEAR(s.sigma_1[0] / target, 1.0, 0.005);
+}
+
+// The consolidation guard: a servo that cannot converge in the stated number of steps (here
+// 300, far fewer than the ~10^4 it needs at ci) stops the run, and the message names the
+// stage, the step, each wall's stress and what to change. Reference: the stated limit itself.
+TEST(TriaxialServo, ConsolidationThatDoesNotConvergeStopsWithAClearMessage) {
+  Scene scene = testing::group_b();
+  scene.protocol.consolidation_max_steps = 300;
+  const TriaxialResult res =
+      run_triaxial(scene, {.sigma_3 = 0.8e6}, testing::cached_specimen(scene));
+  ASSERT_FALSE(res.ok);
+  const std::string& m = res.failure;
+  for (const char* part :
+       {"consolidation to 0.8 MPa did not converge in 300 steps (stage consolidation, step ",
+        "bottom platen ", "cylinder ", "worst error ", "(tolerance 0.5 %)",
+        "raise protocol.servo_gain (now 0.5) or protocol.consolidation_max_steps"})
+    EXPECT_NE(m.find(part), std::string::npos) << "\"" << part << "\" not in: " << m;
 }
 
 }  // namespace

@@ -16,6 +16,10 @@ struct Servo {
   double target_stress = 0.0;  // Pa, compression positive
   double gain_factor = 0.5;    // a
   double max_speed = 0.1;      // m/s
+  // Guard: the run stops when the wall's stress stays further than `tolerance` (relative)
+  // from the target for more than `max_steps_off` consecutive steps; 0 turns it off.
+  double tolerance = 0.05;
+  long max_steps_off = 0;
 };
 
 struct PlaneWall {

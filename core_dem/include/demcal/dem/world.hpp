@@ -14,6 +14,7 @@
 #include "demcal/dem/clumps.hpp"
 #include "demcal/dem/contact_law.hpp"
 #include "demcal/dem/errors.hpp"
+#include "demcal/dem/guards.hpp"
 #include "demcal/dem/neighbor_search.hpp"
 #include "demcal/dem/walls.hpp"
 
@@ -37,6 +38,7 @@ struct WorldSettings {
   // oversubscribed cores make it far worse). Results do not depend on this.
   int threads = 0;
   static constexpr std::size_t kSerialBelow = 2000;
+  GuardSettings guards;  // escape, servo and energy guards between steps (guards.hpp)
 };
 
 // The ball-ball overlap limit: the fraction of the pair's mean radius, capped at twice the
@@ -90,11 +92,13 @@ class World {
   void invalidate() {
     stale_ = true;
     dt_ = 0.0;
+    guards_.reset_energy();
   }
   // Changes the ball-ball law between stages (e.g. generation friction -> test friction).
   void set_ball_law(const LinearLaw& law) {
     ball_law = law;
     stale_ = true;
+    guards_.reset_energy();
   }
 
   long step_count() const { return step_; }
@@ -104,6 +108,7 @@ class World {
 
   const BallContacts& contacts() const { return contacts_; }
   long rebuilds() const { return rebuilds_; }
+  const GuardMonitor& guards() const { return guards_; }
 
   // Diagnostics computed on demand (each a pass over bodies or contacts, deterministic).
   double coordination_number() const;  // mean contacts per ball (ball-ball touching or bonded)
@@ -137,6 +142,7 @@ class World {
 
   BallContacts contacts_;
   NeighborSearch search_;
+  GuardMonitor guards_;
   std::vector<std::uint64_t> pairs_;
   std::vector<Vec3> pos_at_rebuild_;
   // One-thread steps: contact force and moment sums per body, added in slot order by the

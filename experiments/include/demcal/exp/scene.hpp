@@ -75,6 +75,7 @@ struct Protocol {
   double cycle_unload_fraction = 0.7;      // unload each loop down to this fraction of its q
   double consolidation_tolerance = 0.005;  // relative sigma_3 error
   double consolidation_ufr = 0.01;         // unbalanced-force ratio to accept consolidation
+  long consolidation_max_steps = 400000;   // the run stops if consolidation takes longer
   double servo_gain = 0.5;                 // a
   double stop_margin_strain = 0.01;        // shear this far past the peak when stopping early
   double stop_drop_fraction = 0.02;        // and until q fell this much below it

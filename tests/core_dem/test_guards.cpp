@@ -1,0 +1,199 @@
+// The run-time guards: each is provoked by a small scene and must stop the run with a DemError
+// of its kind whose message names what, where (body or wall, step, stage) and what to change.
+// References: analytic set-ups whose outcome is known in advance (a ball driven through a soft
+// wall deeper than its diameter, a bonded pair stepped above the leapfrog limit dt = 2 / omega,
+// a servo wall whose speed cap cannot reach its target in the stated steps), and the same
+// scenes on the stable side, where the guard must stay silent.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <string>
+
+#include "demcal/dem/world.hpp"
+
+namespace demcal::dem {
+namespace {
+
+// Runs n steps and returns the DemError the guards raise (fails the test when none is raised).
+DemError run_until_error(World& w, long n) {
+  try {
+    w.step(n);
+  } catch (const DemError& e) {
+    return e;
+  }
+  ADD_FAILURE() << "no guard stopped the run in " << n << " steps";
+  return DemError(DemError::Kind::Setup, "");
+}
+
+void expect_contains(const std::string& text, const std::string& part) {
+  EXPECT_NE(text.find(part), std::string::npos) << "\"" << part << "\" not in: " << text;
+}
+
+PlaneWall floor_plane(double kn) {
+  PlaneWall p;
+  p.point = {0, 0, 0};
+  p.normal = {0, 0, 1};
+  p.law.direct_stiffness = true;
+  p.law.kn_direct = kn;
+  p.law.ks_direct = kn;
+  return p;
+}
+
+// A 5 mm ball at 30 m/s into a wall of kn = 1e3 N/m: the spring stops it only at a depth
+// v sqrt(m / kn) = 3.2 cm, so its centre passes more than its radius beyond the face.
+TEST(Guards, EscapeNamesTheBodyWallStepAndStage) {
+  World w;
+  w.stage = "escape test";
+  w.settings.fixed_dt = 1e-5;
+  w.settings.max_overlap_fraction = 1e9;  // as in generation: only the escape guard can stop it
+  w.planes.push_back(floor_plane(1e3));
+  w.bodies.add_sphere({0, 0, 0.01}, 0.005, 2150.0);
+  w.bodies.vel[0] = {0, 0, -30.0};
+  const DemError e = run_until_error(w, 1000);
+  EXPECT_EQ(e.kind(), DemError::Kind::Escape);
+  const std::string m = e.what();
+  expect_contains(m, "body 0 (radius 0.005 m");
+  expect_contains(m, "escaped through plane 0");
+  expect_contains(m, "at step 100 (stage escape test)");
+  expect_contains(m, "more than its radius");
+  expect_contains(m, "lower the wall speed");
+}
+
+// The same ball at 1 m/s stops at a depth of 1 mm, inside its radius: no guard fires.
+TEST(Guards, EscapeStaysSilentForAShallowImpact) {
+  World w;
+  w.settings.fixed_dt = 1e-5;
+  w.settings.max_overlap_fraction = 1e9;
+  w.planes.push_back(floor_plane(1e3));
+  w.bodies.add_sphere({0, 0, 0.01}, 0.005, 2150.0);
+  w.bodies.vel[0] = {0, 0, -1.0};
+  EXPECT_NO_THROW(w.step(2000));
+}
+
+// Two bonded 5 mm balls, no linear stiffness: the bond's axial spring k = Eb* pi r / 2 and
+// the reduced mass m / 2 oscillate at omega = sqrt(2 k / m). Leapfrog is stable for
+// omega dt < 2; `factor` sets dt = factor * 2 / omega.
+World bonded_pair(double factor) {
+  World w;
+  w.stage = "energy test";
+  w.settings.local_damping = 0.0;
+  w.settings.rotation = false;
+  w.settings.max_overlap_fraction = 1e9;  // only the energy guard can stop it
+  w.ball_law.effective_modulus = 0.0;
+  ParallelBondLaw bond;
+  bond.effective_modulus = 1e7;
+  bond.tensile_strength = 1e30;
+  bond.cohesion = 1e30;
+  w.bond_law = bond;
+  const double r = 0.005, rho = 2150.0;
+  w.bodies.add_sphere({0, 0, 0}, r, rho);
+  w.bodies.add_sphere({2 * r + 1e-4, 0, 0}, r, rho);
+  const double m = rho * 4.0 / 3.0 * std::numbers::pi * r * r * r;
+  const double k = bond.effective_modulus * std::numbers::pi * r / 2.0;
+  w.settings.fixed_dt = factor * 2.0 / std::sqrt(2.0 * k / m);
+  w.install_bonds(2e-4);
+  w.bodies.vel[1] = {0.01, 0, 0};
+  return w;
+}
+
+// 1 % above the limit the mode grows by |lambda| = 1.33 a step. Checks every 10 steps (not the
+// default 100) so that the guard, not an overflow of the positions, ends it: baseline at step
+// 10, three creating checks, stop at step 40.
+TEST(Guards, GrowingEnergyNamesTheStepStageAndWhatToChange) {
+  World w = bonded_pair(1.01);
+  w.settings.guards.check_every = 10;
+  const DemError e = run_until_error(w, 5000);
+  EXPECT_EQ(e.kind(), DemError::Kind::Unstable);
+  const std::string m = e.what();
+  expect_contains(m, "kinetic energy grows without bound at step 40 (stage energy test)");
+  expect_contains(m, "created from nothing over 3 checks since step 10");
+  expect_contains(m, "the most on body");
+  expect_contains(m, "lower numerics.timestep_safety");
+}
+
+// At 0.8 of the limit the measured energy swings by 1 / (1 - 0.8^2) = 2.8 (the modified-energy
+// error of leapfrog), with no growth: the guard must not take the swing for an instability.
+TEST(Guards, EnergyGuardStaysSilentBelowTheLeapfrogLimit) {
+  World w = bonded_pair(0.8);
+  w.settings.guards.check_every = 7;  // a period that samples many phases of the swing
+  EXPECT_NO_THROW(w.step(20000));
+}
+
+// A servo wall whose speed cap (1 um/s) cannot close a 5 cm gap to the ball in 500 steps.
+TEST(Guards, ServoThatDoesNotConvergeNamesTheWallAndTarget) {
+  World w;
+  w.stage = "servo test";
+  w.settings.fixed_dt = 1e-5;
+  w.planes.push_back(floor_plane(1e5));
+  w.planes[0].area = 1e-2;
+  Servo& s = w.planes[0].servo;
+  s.enabled = true;
+  s.target_stress = 1e5;
+  s.max_speed = 1e-6;
+  s.max_steps_off = 500;
+  w.bodies.add_sphere({0, 0, 0.055}, 0.005, 2150.0);
+  const DemError e = run_until_error(w, 2000);
+  EXPECT_EQ(e.kind(), DemError::Kind::Servo);
+  const std::string m = e.what();
+  expect_contains(m, "servo of plane 0 did not converge at step 501 (stage servo test)");
+  expect_contains(m, "from the target 100000 Pa for 500 steps");
+  expect_contains(m, "raise the servo gain or its speed cap (now 0.5 and 1e-06 m/s)");
+}
+
+// The same wall with a cap of 1 m/s reaches the ball and the target well within the limit.
+TEST(Guards, ServoGuardStaysSilentWhenTheTargetIsReached) {
+  World w;
+  w.settings.fixed_dt = 1e-5;
+  w.settings.local_damping = 0.7;
+  w.planes.push_back(floor_plane(1e5));
+  w.planes[0].area = 1e-2;
+  PlaneWall top = floor_plane(1e5);
+  top.point = {0, 0, 0.1};
+  top.normal = {0, 0, -1};
+  w.planes.push_back(top);
+  Servo& s = w.planes[0].servo;
+  s.enabled = true;
+  s.target_stress = 1e3;  // 10 N on the ball, which rests against the fixed top plane
+  s.max_speed = 1.0;
+  s.max_steps_off = 20000;
+  w.bodies.add_sphere({0, 0, 0.095}, 0.005, 2150.0);
+  EXPECT_NO_THROW(w.step(40000));
+  EXPECT_NEAR(w.planes[0].stress / 1e3, 1.0, 0.05);
+}
+
+// The per-step guards of world.cpp: a ball pressed into a wall beyond half its radius, and a
+// non-finite velocity.
+TEST(Guards, ExcessiveWallOverlapNamesTheBodyStepAndStage) {
+  World w;
+  w.stage = "overlap test";
+  w.settings.fixed_dt = 1e-5;
+  w.planes.push_back(floor_plane(1e3));
+  w.bodies.add_sphere({0, 0, 0.01}, 0.005, 2150.0);
+  w.bodies.vel[0] = {0, 0, -30.0};
+  const DemError e = run_until_error(w, 1000);
+  EXPECT_EQ(e.kind(), DemError::Kind::Overlap);
+  const std::string m = e.what();
+  expect_contains(m, "excessive wall overlap at step");
+  expect_contains(m, "(stage overlap test) for body 0 (radius 0.005 m");
+  expect_contains(m, "more than 0.5 of its radius");
+  expect_contains(m, "lower the wall speed");
+}
+
+TEST(Guards, NonFiniteVelocityNamesTheBody) {
+  World w;
+  w.stage = "nan test";
+  w.settings.fixed_dt = 1e-5;
+  w.planes.push_back(floor_plane(1e3));
+  w.bodies.add_sphere({0, 0, 0.05}, 0.005, 2150.0);
+  w.bodies.add_sphere({0, 0, 0.02}, 0.005, 2150.0);
+  w.bodies.vel[1] = {std::nan(""), 0, 0};
+  const DemError e = run_until_error(w, 10);
+  EXPECT_EQ(e.kind(), DemError::Kind::NonFinite);
+  const std::string m = e.what();
+  expect_contains(m, "non-finite position or velocity at step 0 (stage nan test) for body 1");
+  expect_contains(m, "lower the timestep safety factor");
+}
+
+}  // namespace
+}  // namespace demcal::dem
