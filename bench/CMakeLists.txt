@@ -13,3 +13,15 @@ if(DEMCAL_BUILD_TESTS)
   add_test(NAME bench_smoke COMMAND dem_bench --quick)
   set_tests_properties(bench_smoke PROPERTIES LABELS bench TIMEOUT 120)
 endif()
+
+# stability_map: the stability map of reports/stability (see its --help).
+add_executable(stability_map stability_map.cpp)
+target_link_libraries(stability_map PRIVATE demcal_experiments demcal_core_dem demcal_io demcal_warnings)
+target_compile_features(stability_map PRIVATE cxx_std_20)
+if(DEMCAL_BUILD_TESTS)
+  # Reruns a slice of the committed map and fails if a point it calls stable is not.
+  add_test(NAME stability_map_slice
+    COMMAND stability_map --check ${CMAKE_CURRENT_SOURCE_DIR}/../reports/stability/stability_map.csv)
+  set_tests_properties(stability_map_slice PROPERTIES LABELS unit TIMEOUT 120
+    ENVIRONMENT OMP_NUM_THREADS=1)
+endif()

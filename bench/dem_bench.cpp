@@ -440,8 +440,10 @@ int main(int argc, char** argv) {
             speedup = fmt("%.2f", s);
             eff = fmt("%.0f %%", 100.0 * s / t);
           }
-          std::cout << "| " << last->n << " | " << bench::model_name(m) << " | " << t << " | "
-                    << last->steps << " | " << fmt("%.2f", w_med) << " ("
+          std::cout << "| " << last->n
+                    << (guards[p] >= 0 ? " (guard_every " + std::to_string(guards[p]) + ")" : "")
+                    << " | " << bench::model_name(m) << " | " << t << " | " << last->steps << " | "
+                    << fmt("%.2f", w_med) << " ("
                     << fmt("%.2f", *std::min_element(wall.begin(), wall.end())) << "-"
                     << fmt("%.2f", *std::max_element(wall.begin(), wall.end())) << ") | "
                     << fmt("%.3g", median(bsps)) << " | " << fmt("%.3g", median(per_cpu)) << " | "
