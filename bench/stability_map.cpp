@@ -10,6 +10,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <iostream>
 #include <map>
 #include <numbers>
@@ -428,13 +429,14 @@ std::string cell(const Row& r) {
 }
 
 std::string report_text(const Map& map, const std::vector<double>& safeties,
-                        const std::string& command, double total_seconds) {
+                        const std::string& command, double total_seconds, double cpu_seconds) {
   std::ostringstream m;
   const std::vector<Config> cs = configs(map);
   m << "# Stability map of the engine\n\n"
-    << "Regenerate (about " << std::ceil(total_seconds / 60.0)
-    << " min on one core of a busy 2-core host; this run: " << fmt("%.0f", total_seconds)
-    << " s wall, of it " << fmt("%.0f", map.seconds) << " s for the box map's " << map.rows.size()
+    << "Regenerate (one thread; this run took " << fmt("%.0f", cpu_seconds) << " CPU seconds, "
+    << fmt("%.0f", total_seconds)
+    << " s wall on a 2-core host shared with other jobs; of the wall time "
+    << fmt("%.0f", map.seconds) << " s for the box map's " << map.rows.size()
     << " points plus one reference per row, the rest for the triaxial slice):\n\n```sh\n"
     << command << "\n```\n\n"
     << "It writes `stability_map.csv` (every point and figure) and this file; "
@@ -779,7 +781,8 @@ int main(int argc, char** argv) {
         "OMP_NUM_THREADS=1 build/release/bin/stability_map --out " +
         out_dir;
     io::write_text_atomic(out_dir + "/stability_map.md",
-                          report_text(map, safeties, command, map.seconds + tri_seconds) +
+                          report_text(map, safeties, command, map.seconds + tri_seconds,
+                                      static_cast<double>(std::clock()) / CLOCKS_PER_SEC) +
                               triaxial_text(tri, tri_seconds));
     std::printf("%zu points in %.1f s; wrote %s/stability_map.{csv,md}\n", map.rows.size(),
                 map.seconds, out_dir.c_str());

@@ -45,6 +45,11 @@ void GuardMonitor::after_step(const World& w) {
     if (B.flags[b] & kFixTranslation) work_ -= dot(B.force[b], B.vel[b]) * dt;
     if (B.flags[b] & kFixRotation) work_ -= dot(B.torque[b], B.omega[b]) * dt;
   }
+  const Clumps& C = w.clumps;
+  for (const std::uint32_t k : prescribed_clumps_) {
+    if (C.flags[k] & kFixTranslation) work_ -= dot(C.force[k], C.vel[k]) * dt;
+    if (C.flags[k] & kFixRotation) work_ -= dot(C.torque[k], C.omega[k]) * dt;
+  }
   check_servos(w);
   const GuardSettings& g = w.settings.guards;
   if (g.check_every <= 0 || w.step_count() % g.check_every != 0) return;
@@ -54,9 +59,15 @@ void GuardMonitor::after_step(const World& w) {
 }
 
 void GuardMonitor::refresh_prescribed(const World& w) {
+  // Clump members move with their clump: the clump's own flags say whether it is driven.
+  constexpr std::uint8_t kFixed = kFixTranslation | kFixRotation;
   prescribed_.clear();
   for (std::size_t b = 0; b < w.bodies.size(); ++b)
-    if (w.bodies.flags[b] != kFree) prescribed_.push_back(static_cast<std::uint32_t>(b));
+    if ((w.bodies.flags[b] & kFixed) && !(w.bodies.flags[b] & kClumpMember))
+      prescribed_.push_back(static_cast<std::uint32_t>(b));
+  prescribed_clumps_.clear();
+  for (std::size_t k = 0; k < w.clumps.size(); ++k)
+    if (w.clumps.flags[k] & kFixed) prescribed_clumps_.push_back(static_cast<std::uint32_t>(k));
   known_bodies_ = w.bodies.size();
 }
 
@@ -129,9 +140,13 @@ void GuardMonitor::check_energy(const World& w) {
   const Energies e = w.energies();
   double grav = 0.0;  // potential energy -m g.x at the time of the last force evaluation
   const Vec3 g = w.settings.gravity;
-  if (norm2(g) > 0.0)
+  if (norm2(g) > 0.0) {
     for (std::size_t b = 0; b < w.bodies.size(); ++b)
-      grav -= w.bodies.mass[b] * dot(g, w.bodies.pos[b] - w.bodies.vel[b] * w.dt());
+      if (!(w.bodies.flags[b] & kClumpMember))
+        grav -= w.bodies.mass[b] * dot(g, w.bodies.pos[b] - w.bodies.vel[b] * w.dt());
+    for (std::size_t k = 0; k < w.clumps.size(); ++k)
+      grav -= w.clumps.mass[k] * dot(g, w.clumps.pos[k] - w.clumps.vel[k] * w.dt());
+  }
   const double energy = e.kinetic + e.strain + grav;
   if (!have_baseline_) {
     have_baseline_ = true;

@@ -51,6 +51,7 @@ class GuardMonitor {
   double work_ = 0.0;
   // Bodies with a fixed degree of freedom, refreshed at each check (and when bodies are added).
   std::vector<std::uint32_t> prescribed_;
+  std::vector<std::uint32_t> prescribed_clumps_;
   std::size_t known_bodies_ = 0;
   bool have_baseline_ = false;
   double energy_then_ = 0.0, work_then_ = 0.0;
