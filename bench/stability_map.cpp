@@ -301,7 +301,9 @@ Verdict judge(const Point& p, const Outcome& o, const Outcome* ref) {
   std::vector<std::string> bad;
   if (o.energy_created > kAccurateCreated) bad.push_back("energy created");
   if (p.elastic && o.energy_drift > kElasticDrift) bad.push_back("energy drift");
-  if (o.servo_error > kServoTolerance) bad.push_back("servo error");
+  // Undamped and frictionless, the lateral stress rings with elastic waves that no step
+  // cures (3.1 % at safety 0.5 in the linear elastic row): the servo rule is for damped runs.
+  if (!p.elastic && o.servo_error > kServoTolerance) bad.push_back("servo error");
   if (!ref || !ref->finished)
     bad.push_back("no reference");
   else if (v.stress_error > kStressTolerance)
@@ -484,7 +486,9 @@ std::string report_text(const Map& map, const std::vector<double>& safeties,
     << "- **accurate (A)**: stable, at most " << 100 * kAccurateCreated
     << " % energy created (elastic points: |E - E0 - W| at most " << 100 * kElasticDrift
     << " %), the worst lateral |sigma / target - 1| over the second half at most "
-    << 100 * kServoTolerance << " %, and the platen stress over the last fifth within "
+    << 100 * kServoTolerance
+    << " % (not for elastic points, where undamped elastic waves make the lateral stress ring), "
+       "and the platen stress over the last fifth within "
     << 100 * kStressTolerance << " % of the same point at safety " << kRefSafety
     << " (the conservative reference).\n\n"
     << "Cells: `A` accurate; `s: why` stable but not accurate; `**U**: why` unstable.\n\n";
