@@ -13,6 +13,9 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "demcal/io/atomic_file.hpp"
+#include "demcal/io/diagnostics.hpp"
+
 namespace demcal::bench {
 
 using dem::LinearLaw;
@@ -33,7 +36,7 @@ double Packing::porosity() const {
 
 Packing read_packing(const std::string& path) {
   std::ifstream in(path);
-  if (!in) throw std::runtime_error("cannot open packing file " + path);
+  if (!in) throw io::ConfigError("cannot open packing file " + path);
   Packing p;
   bool have_box = false;
   std::string line;
@@ -44,7 +47,7 @@ Packing read_packing(const std::string& path) {
     if (line.rfind("# box", 0) == 0) {
       std::istringstream s(line.substr(5));
       for (double& v : p.box) s >> v;
-      if (!s) throw std::runtime_error(path + ":" + std::to_string(line_no) + ": bad box line");
+      if (!s) throw io::ConfigError(path + ":" + std::to_string(line_no) + ": bad box line");
       have_box = true;
       continue;
     }
@@ -55,25 +58,28 @@ Packing read_packing(const std::string& path) {
     std::istringstream s(line);
     double x, y, z, r;
     if (!(s >> x >> y >> z >> r) || !(r > 0.0))
-      throw std::runtime_error(path + ":" + std::to_string(line_no) +
-                               ": expected 'x y z r' with r > 0");
+      throw io::ConfigError(path + ":" + std::to_string(line_no) +
+                            ": expected 'x y z r' with r > 0");
     p.pos.push_back({x, y, z});
     p.radius.push_back(r);
   }
-  if (!have_box) throw std::runtime_error(path + ": no '# box xlo xhi ylo yhi zlo zhi' line");
-  if (p.pos.empty()) throw std::runtime_error(path + ": no balls");
+  if (!have_box) throw io::ConfigError(path + ": no '# box xlo xhi ylo yhi zlo zhi' line");
+  if (p.pos.empty()) throw io::ConfigError(path + ": no balls");
   return p;
 }
 
 void write_packing(const std::string& path, const Packing& p) {
-  std::FILE* f = std::fopen(path.c_str(), "w");
-  if (!f) throw std::runtime_error("cannot write packing file " + path);
-  std::fprintf(f, "%s\n", p.header.empty() ? "# demcal packing" : p.header.c_str());
-  std::fprintf(f, "# box %.9e %.9e %.9e %.9e %.9e %.9e\n", p.box[0], p.box[1], p.box[2], p.box[3],
-               p.box[4], p.box[5]);
-  for (std::size_t b = 0; b < p.size(); ++b)
-    std::fprintf(f, "%.9e %.9e %.9e %.9e\n", p.pos[b].x, p.pos[b].y, p.pos[b].z, p.radius[b]);
-  if (std::fclose(f) != 0) throw std::runtime_error("error writing " + path);
+  std::string text = (p.header.empty() ? "# demcal packing" : p.header) + "\n";
+  char line[160];
+  std::snprintf(line, sizeof line, "# box %.9e %.9e %.9e %.9e %.9e %.9e\n", p.box[0], p.box[1],
+                p.box[2], p.box[3], p.box[4], p.box[5]);
+  text += line;
+  for (std::size_t b = 0; b < p.size(); ++b) {
+    std::snprintf(line, sizeof line, "%.9e %.9e %.9e %.9e\n", p.pos[b].x, p.pos[b].y, p.pos[b].z,
+                  p.radius[b]);
+    text += line;
+  }
+  io::write_text_atomic(path, text);  // a killed run leaves no half-written packing
 }
 
 namespace {

@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <map>
@@ -20,6 +21,8 @@
 #include <vector>
 
 #include "bench_scene.hpp"
+#include "demcal/io/atomic_file.hpp"
+#include "demcal/io/exit_code.hpp"
 #include "demcal/io/provenance.hpp"
 
 #ifndef DEMCAL_BENCH_DATA_DIR
@@ -76,63 +79,77 @@ Options parse(int argc, char** argv) {
   auto need = [&](int& k) -> std::string {
     if (k + 1 >= argc) {
       std::cerr << argv[k] << " needs a value\n" << kUsage;
-      std::exit(2);
+      std::exit(io::kExitBadInput);
     }
     return argv[++k];
   };
-  for (int k = 1; k < argc; ++k) {
-    const std::string a = argv[k];
-    if (a == "--quick") {
-      quick = true;
-    } else if (a == "--pack") {
-      o.packs.push_back(need(k));
-    } else if (a == "--models") {
-      o.models.clear();
-      for (const std::string& m : split(need(k))) {
-        if (m == "linear") {
-          o.models.push_back(Model::Linear);
-        } else if (m == "linear_pbond") {
-          o.models.push_back(Model::LinearPbond);
-        } else {
-          std::cerr << "unknown model '" << m << "' (linear, linear_pbond)\n";
-          std::exit(2);
+  int k = 1;
+  try {
+    for (; k < argc; ++k) {
+      const std::string a = argv[k];
+      if (a == "--quick") {
+        quick = true;
+      } else if (a == "--pack") {
+        o.packs.push_back(need(k));
+      } else if (a == "--models") {
+        o.models.clear();
+        for (const std::string& m : split(need(k))) {
+          if (m == "linear") {
+            o.models.push_back(Model::Linear);
+          } else if (m == "linear_pbond") {
+            o.models.push_back(Model::LinearPbond);
+          } else {
+            std::cerr << "unknown model '" << m << "' (linear, linear_pbond)\n";
+            std::exit(io::kExitBadInput);
+          }
         }
+      } else if (a == "--threads") {
+        o.threads.clear();
+        for (const std::string& t : split(need(k))) o.threads.push_back(std::stoi(t));
+      } else if (a == "--reps") {
+        o.reps = std::stoi(need(k));
+      } else if (a == "--warmup") {
+        o.warmup = std::stol(need(k));
+      } else if (a == "--steps") {
+        o.steps = std::stol(need(k));
+      } else if (a == "--sample-every") {
+        o.sample_every = std::stol(need(k));
+      } else if (a == "--sort") {
+        const std::string s = need(k);
+        if (s != "morton" && s != "none") {
+          std::cerr << "--sort takes morton or none\n";
+          std::exit(io::kExitBadInput);
+        }
+        o.morton = s == "morton";
+      } else if (a == "--guard-every") {
+        for (const std::string& g : split(need(k))) o.guard_every.push_back(std::stol(g));
+      } else if (a == "--csv") {
+        o.csv = need(k);
+      } else if (a == "--make-pack") {
+        o.make_n = std::stoi(need(k));
+      } else if (a == "--seed") {
+        o.seed = static_cast<unsigned>(std::stoul(need(k)));
+      } else if (a == "--out") {
+        o.out = need(k);
+      } else if (a == "-h" || a == "--help") {
+        std::cout << kUsage;
+        std::exit(0);
+      } else {
+        std::cerr << "unknown option " << a << "\n" << kUsage;
+        std::exit(io::kExitBadInput);
       }
-    } else if (a == "--threads") {
-      o.threads.clear();
-      for (const std::string& t : split(need(k))) o.threads.push_back(std::stoi(t));
-    } else if (a == "--reps") {
-      o.reps = std::stoi(need(k));
-    } else if (a == "--warmup") {
-      o.warmup = std::stol(need(k));
-    } else if (a == "--steps") {
-      o.steps = std::stol(need(k));
-    } else if (a == "--sample-every") {
-      o.sample_every = std::stol(need(k));
-    } else if (a == "--sort") {
-      const std::string s = need(k);
-      if (s != "morton" && s != "none") {
-        std::cerr << "--sort takes morton or none\n";
-        std::exit(2);
-      }
-      o.morton = s == "morton";
-    } else if (a == "--guard-every") {
-      for (const std::string& g : split(need(k))) o.guard_every.push_back(std::stol(g));
-    } else if (a == "--csv") {
-      o.csv = need(k);
-    } else if (a == "--make-pack") {
-      o.make_n = std::stoi(need(k));
-    } else if (a == "--seed") {
-      o.seed = static_cast<unsigned>(std::stoul(need(k)));
-    } else if (a == "--out") {
-      o.out = need(k);
-    } else if (a == "-h" || a == "--help") {
-      std::cout << kUsage;
-      std::exit(0);
-    } else {
-      std::cerr << "unknown option " << a << "\n" << kUsage;
-      std::exit(2);
     }
+  } catch (const std::logic_error&) {  // std::stoi and friends: not a number, or out of range
+    std::cerr << argv[k - 1] << ": expected a number, got \"" << argv[k] << "\"\n" << kUsage;
+    std::exit(io::kExitBadInput);
+  }
+  const bool threads_ok =
+      std::all_of(o.threads.begin(), o.threads.end(), [](int t) { return t >= 1; });
+  if (o.reps < 1 || !threads_ok || o.warmup < 0 || o.steps < -1 || o.sample_every < 1) {
+    std::cerr
+        << "--reps, --threads and --sample-every need values >= 1, --warmup >= 0, --steps >= 0\n"
+        << kUsage;
+    std::exit(io::kExitBadInput);
   }
   if (o.packs.empty()) {
     o.packs = {std::string(DEMCAL_BENCH_DATA_DIR) + "/pack5k.txt"};
@@ -334,7 +351,7 @@ std::string fmt(const char* f, double v) {
 int make_pack(const Options& o) {
   if (o.out.empty() || o.make_n < 2) {
     std::cerr << "--make-pack N needs N >= 2 and --out FILE\n";
-    return 2;
+    return io::kExitBadInput;
   }
   const auto t0 = std::chrono::steady_clock::now();
   const Packing p = bench::make_packing(o.make_n, o.seed, bench::SceneParams{}, std::cout);
@@ -350,6 +367,11 @@ int make_pack(const Options& o) {
 int main(int argc, char** argv) {
   const Options o = parse(argc, argv);
   try {
+    // The CSV's directory is checked before the runs, so none of them is lost to it.
+    if (!o.csv.empty()) {
+      const std::filesystem::path parent = std::filesystem::path(o.csv).parent_path();
+      io::ensure_directory(parent.empty() ? "." : parent.string());
+    }
     if (o.make_n > 0) return make_pack(o);
     print_machine();
     std::vector<Packing> packs;
@@ -397,7 +419,7 @@ int main(int argc, char** argv) {
             runs.push_back(r);
           }
     if (!o.csv.empty()) {
-      std::ofstream csv(o.csv);
+      std::ostringstream csv;
       csv << "pack,N,model,threads,rep,steps,wall_s,bsps,slots_per_ball,z_start,z_end,"
              "wall_contacts_per_ball,bonds,broken,rebuilds,top_stress_mean_Pa,top_stress_end_Pa,"
              "KE_J,bytes_visible,bytes_estimate,cpu_s,load1\n";
@@ -409,6 +431,7 @@ int main(int argc, char** argv) {
             << r.rebuilds << ',' << r.top_stress_mean << ',' << r.top_stress_end << ',' << r.kinetic
             << ',' << r.mem.visible << ',' << r.mem.estimate << ',' << r.cpu_s << ',' << r.load1
             << '\n';
+      io::write_text_atomic(o.csv, csv.str());
     }
     // Summary: medians per (pack, model, threads); speed-up against the 1-thread median.
     std::cout
@@ -460,7 +483,7 @@ int main(int argc, char** argv) {
     std::cout << "\npeak RSS of this process: " << fmt("%.1f", u.ru_maxrss / 1024.0) << " MB\n";
   } catch (const std::exception& e) {
     std::cerr << "dem_bench: " << e.what() << "\n";
-    return 1;
+    return io::exit_code_for(e);
   }
   return 0;
 }

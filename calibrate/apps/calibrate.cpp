@@ -3,6 +3,10 @@
 // to <out>/log.h5 (resuming from it), and writes summary.yaml and report.md; then, unless
 // --no-report, reruns the fitted point with cycles into <out>/best and writes the plotted
 // report <out>/report/index.html (io/report_runner; a missing matplotlib only warns).
+#include <signal.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -18,6 +22,7 @@
 #include "demcal/cal/target.hpp"
 #include "demcal/io/atomic_file.hpp"
 #include "demcal/io/diagnostics.hpp"
+#include "demcal/io/exit_code.hpp"
 #include "demcal/io/provenance.hpp"
 #include "demcal/io/report_runner.hpp"
 
@@ -35,13 +40,15 @@ const char* kUsage =
     "                 [--seed N] [--out DIR] [--budget N] [--wall-time SECONDS]\n"
     "                 [--optimizer ceres|bobyqa|sbplx|crs2|direct_l] [--model dem|fake]\n"
     "                 [--quiet] [--check] [--no-report]\n"
-    "  --check: exit 3 unless fitted phi is within 1.0 deg and c within 0.02 MPa of the\n"
+    "  --check: exit 4 unless fitted phi is within 1.0 deg and c within 0.02 MPa of the\n"
     "  target's envelope (the CI calibration check).\n"
     "  --config defaults to configs/calibrations/<target>.yaml; --out to "
     "runs/<target>-<fidelity>.\n"
     "  Rerun the same command with the same --out to resume: finished evaluations are reused.\n"
     "  --no-report: skip the rerun of the fitted point with cycles (<out>/best) and the plotted\n"
-    "  report (<out>/report/index.html, report.md); `report <out>` makes it later.\n";
+    "  report (<out>/report/index.html, report.md); `report <out>` makes it later.\n"
+    "  Exit codes: 0 ok, 1 no evaluation succeeded, 2 bad input, 3 an output cannot be written,\n"
+    "  4 --check failed (docs/exit_codes.md).\n";
 
 std::string join_names(const std::vector<std::string>& v) {
   std::string s;
@@ -75,6 +82,24 @@ std::string point_text(const cal::ParameterSpace& space, const cal::Point& x) {
   return s;
 }
 
+// Temp files (NAME.tmp.<pid>) that a killed run left in `dir`: their writer is gone, and the
+// complete file under NAME is the previous one. Removing them keeps a resumed --out clean.
+void remove_stale_temp_files(const std::string& dir) {
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(dir, ec)) {
+    const std::string name = entry.path().filename().string();
+    const auto at = name.rfind(".tmp.");
+    if (at == std::string::npos || !entry.is_regular_file()) continue;
+    const std::string pid_text = name.substr(at + 5);
+    if (pid_text.empty() || pid_text.find_first_not_of("0123456789") != std::string::npos) continue;
+    const long pid = std::stol(pid_text);
+    if (pid == ::getpid() || (::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH)) {
+      fs::remove(entry.path(), ec);
+      std::cout << "removed " << entry.path().string() << " (left by an interrupted run)\n";
+    }
+  }
+}
+
 int run(int argc, char** argv) {
   std::cout << io::version_line("calibrate") << std::endl;
   std::map<std::string, std::string> args;
@@ -85,7 +110,7 @@ int run(int argc, char** argv) {
     const std::string a = argv[i];
     if (a == "--help" || a == "-h") {
       std::cout << kUsage;
-      return 0;
+      return io::kExitOk;
     }
     if (a == "--check") {
       check = true;
@@ -140,11 +165,12 @@ int run(int argc, char** argv) {
   const std::string out =
       args.count("--out") ? args["--out"] : "runs/" + target.name + "-" + config.fidelity;
   io::ensure_directory(out);
+  remove_stale_temp_files(out);
 
   cal::BatchModel model;
   if (config.model == "fake") {
-    model = cal::as_batch_model(std::make_shared<cal::FakeModel>(
-        cal::FakeModelOptions{.noise = config.fake_noise, .failure = {}}));
+    model = cal::as_batch_model(std::make_shared<cal::FakeModel>(cal::FakeModelOptions{
+        .noise = config.fake_noise, .failure = {}, .delay_seconds = config.fake_delay}));
   } else {
     model = cal::make_dem_model({.scene_file = config.scene_file});
   }
@@ -200,7 +226,7 @@ int run(int argc, char** argv) {
   cal::write_calibration_outputs(out, result, objective, config, header.version_line, command_line);
   if (!result.ok) {
     std::cerr << "calibrate: no evaluation succeeded; see " << out << "/report.md" << std::endl;
-    return 1;
+    return io::kExitRunFailed;
   }
   constexpr double deg = 180.0 / 3.141592653589793;
   std::printf("best objective %.6g after %ld evaluations (%ld DEM runs, %.1f s)\n",
@@ -237,9 +263,9 @@ int run(int argc, char** argv) {
         target.phi && std::abs(result.best.macro.phi - target.phi->value) * deg <= 1.0;
     const bool c_ok = target.c && std::abs(result.best.macro.c - target.c->value) <= 0.02e6;
     std::printf("check: phi %s, c %s\n", phi_ok ? "ok" : "FAILED", c_ok ? "ok" : "FAILED");
-    if (!phi_ok || !c_ok) return 3;
+    if (!phi_ok || !c_ok) return io::kExitCheckFailed;
   }
-  return 0;
+  return io::kExitOk;
 }
 
 }  // namespace
@@ -249,12 +275,9 @@ int main(int argc, char** argv) {
     return run(argc, argv);
   } catch (const UsageError& e) {
     std::cerr << "calibrate: " << e.what() << "\n" << kUsage;
-    return 2;
-  } catch (const io::ConfigError& e) {
-    std::cerr << "calibrate: " << e.what() << std::endl;
-    return 2;
+    return io::kExitBadInput;
   } catch (const std::exception& e) {
     std::cerr << "calibrate: " << e.what() << std::endl;
-    return 1;
+    return io::exit_code_for(e);
   }
 }

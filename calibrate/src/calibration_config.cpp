@@ -1,8 +1,10 @@
 // Parsing and validation of calibration configs (calibration_config.hpp).
 #include "demcal/cal/calibration_config.hpp"
 
+#include <cmath>
 #include <filesystem>
 
+#include "demcal/exp/scene.hpp"
 #include "demcal/io/atomic_file.hpp"
 #include "demcal/io/config_node.hpp"
 
@@ -42,15 +44,21 @@ std::optional<Parameter> read_parameter(const io::ConfigNode& node, const YAML::
   p.upper = node.quantity("upper", p.dim);
   p.start = node.quantity("start", p.dim);
   bool ok = node.diagnostics().problems().size() == problems_before;
-  if (!(p.lower < p.upper)) {
-    node.diagnostics().error(node.path_of("upper"), "must be above lower (" + lower + ")");
+  const auto q = [&](double v) { return io::format_quantity(v, p.dim); };
+  // The start strictly inside: a start on a bound leaves the optimizers a one-sided first step.
+  if (ok && !(p.lower < p.upper)) {
+    node.diagnostics().error(node.path_of("upper"),
+                             "must be above lower (" + q(p.lower) + "), got " + q(p.upper));
     ok = false;
-  } else if (!(p.start >= p.lower && p.start <= p.upper)) {
-    node.diagnostics().error(node.path_of("start"), "must lie within [lower, upper]");
+  } else if (ok && !(p.start > p.lower && p.start < p.upper)) {
+    node.diagnostics().error(node.path_of("start"), "must lie strictly between lower and upper (" +
+                                                        q(p.lower) + ", " + q(p.upper) + "), got " +
+                                                        q(p.start));
     ok = false;
   }
-  if (p.scale == Scale::log && !(p.lower > 0)) {
-    node.diagnostics().error(node.path_of("scale"), "log scale needs lower > 0");
+  if (ok && p.scale == Scale::log && !(p.lower > 0)) {
+    node.diagnostics().error(node.path_of("scale"),
+                             "log scale needs lower > 0, got lower " + q(p.lower));
     ok = false;
   }
   if (scene && !p.path.empty()) {
@@ -63,6 +71,45 @@ std::optional<Parameter> read_parameter(const io::ConfigNode& node, const YAML::
     }
   }
   return ok ? std::optional<Parameter>(p) : std::nullopt;
+}
+
+// The scene must be valid wherever the optimizer may go: parsed with the fixed values and each
+// parameter at its lower bound, start and upper bound, so that a bound the scene refuses
+// (a friction below 0, a porosity the specimen rules do not allow) is reported here, with the
+// scene's own rule, instead of failing every evaluation that reaches it.
+void check_scene_at_bounds(const CalibrationConfig& c, const std::vector<io::ConfigNode>& nodes,
+                           const io::ConfigNode& root, io::Diagnostics& diag) {
+  const auto parse = [&](const std::map<std::string, std::string>& overrides) {
+    try {
+      exp::load_scene(c.scene_file, overrides);
+    } catch (const io::ConfigError& e) {
+      return e.problems();
+    } catch (const std::exception& e) {
+      return std::vector<io::Problem>{{"", e.what()}};
+    }
+    return std::vector<io::Problem>{};
+  };
+  std::map<std::string, std::string> base = c.fixed;
+  for (std::size_t i = 0; i < c.space.size(); ++i)
+    base[c.space[i].path] = c.space.scene_text(i, c.space[i].start);
+  const std::vector<io::Problem> at_start = parse(base);
+  for (const io::Problem& p : at_start)
+    diag.error(root.path_of("scene"), "with the fixed values and the starts, " + c.scene_file +
+                                          " is invalid: " + (p.path.empty() ? "" : p.path + ": ") +
+                                          p.message);
+  if (!at_start.empty()) return;
+  for (std::size_t i = 0; i < c.space.size() && i < nodes.size(); ++i) {
+    const Parameter& par = c.space[i];
+    for (const char* bound : {"lower", "upper"}) {
+      std::map<std::string, std::string> o = base;
+      // The bound as written: scene_text prints 17 digits, which parse back to the same double
+      // but make the message unreadable.
+      o[par.path] = nodes[i].raw()[bound].as<std::string>();
+      for (const io::Problem& p : parse(o))
+        diag.error(nodes[i].path_of(bound), "the scene refuses this value: " +
+                                                (p.path.empty() ? "" : p.path + ": ") + p.message);
+    }
+  }
 }
 
 }  // namespace
@@ -79,11 +126,20 @@ CalibrationConfig parse_calibration_config(const YAML::Node& document,
   c.target = root.string("target");
   c.model = root.choice_or("model", {"dem", "fake"}, "dem");
   c.fake_noise = root.number_or("fake_noise", 0.0, io::Range::closed(0, 0.5));
+  c.fake_delay = root.quantity_or("fake_delay", io::Dim::Time, 0.0, io::Range::closed(0, 60));
   c.fidelity = root.choice_or("fidelity", fidelity_level_names(), "ci");
   c.seeds.clear();
-  for (double s : root.number_list("seeds", io::Range::at_least(0))) c.seeds.push_back(long(s));
+  const std::vector<double> seeds = root.number_list("seeds", io::Range::closed(0, 1e15));
+  for (std::size_t k = 0; k < seeds.size(); ++k) {
+    if (seeds[k] != std::floor(seeds[k]))
+      diag.error(
+          root.path_of("seeds") + "[" + std::to_string(k) + "]",
+          "expected a whole number, got " + io::format_quantity(seeds[k], io::Dim::Dimensionless));
+    c.seeds.push_back(long(seeds[k]));
+  }
   if (c.seeds.empty()) {
-    diag.error(root.path_of("seeds"), "needs at least one seed");
+    if (root.has("seeds") && seeds.empty())
+      diag.error(root.path_of("seeds"), "needs at least one seed");
     c.seeds.push_back(1);
   }
 
@@ -126,6 +182,8 @@ CalibrationConfig parse_calibration_config(const YAML::Node& document,
     }
   }
 
+  if (scene_doc && diag.ok()) check_scene_at_bounds(c, list, root, diag);
+
   if (auto w = root.optional_child("weights")) {
     const auto weight = [&](const char* key, double def) {
       return w->number_or(key, def, io::Range::non_negative());
@@ -137,6 +195,10 @@ CalibrationConfig parse_calibration_config(const YAML::Node& document,
     c.weights.curve = weight("curve", 1);
     c.weights.phi = weight("phi", 0);
     c.weights.c = weight("c", 0);
+    const ResidualWeights& g = c.weights;
+    if (!(g.q_f > 0 || g.eps_1_f > 0 || g.eps_v_end > 0 || g.G > 0 || g.curve > 0 || g.phi > 0 ||
+          g.c > 0))
+      diag.error(w->path(), "at least one weight must be > 0 (all are 0: nothing to fit)");
   }
   if (auto o = root.optional_child("optimizer")) {
     OptimizerOptions& opt = c.optimizer;

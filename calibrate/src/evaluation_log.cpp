@@ -5,6 +5,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "demcal/io/diagnostics.hpp"
 #include "demcal/io/hdf5_file.hpp"
 
 namespace demcal::cal {
@@ -70,6 +71,7 @@ void EvaluationLog::write() const {
   column("index", [](const Evaluation& e) { return double(e.index); });
   column("seed", [](const Evaluation& e) { return double(e.seed); });
   column("ok", [](const Evaluation& e) { return e.ok ? 1.0 : 0.0; });
+  column("counted", [](const Evaluation& e) { return e.counted ? 1.0 : 0.0; });
   column("objective", [](const Evaluation& e) { return e.objective; });
   column("wall_seconds", [](const Evaluation& e) { return e.wall_seconds; });
   column("dem_runs", [](const Evaluation& e) { return double(e.macro.dem_runs); });
@@ -136,9 +138,9 @@ std::vector<Evaluation> read_evaluation_log(const std::string& path, const LogHe
   if (paths != join(expected.parameter_paths, ';') ||
       residuals != join(expected.residual_names, '\n') ||
       static_cast<std::size_t>(r.read_attr_int("", "n_tests")) != expected.n_tests)
-    throw std::runtime_error(path +
-                             ": log of a different calibration (free parameters or residual "
-                             "layout differ); use another --out directory");
+    throw io::ConfigError(path +
+                          ": log of a different calibration (free parameters or residual "
+                          "layout differ); use another --out directory");
   const io::Table t = r.read_table("", "evaluations");
   const auto lines = [&](const std::string& name) {
     const std::string text = r.read_string("text", name);
@@ -151,6 +153,7 @@ std::vector<Evaluation> read_evaluation_log(const std::string& path, const LogHe
   for (std::size_t j = 0; j < expected.n_tests; ++j)
     test_fail.push_back(lines("test_failure_" + std::to_string(j)));
   const std::size_t n = t.rows();
+  const bool has_counted = t.has_column("counted");
   std::vector<Evaluation> out(n);
   for (std::size_t k = 0; k < n; ++k) {
     Evaluation& e = out[k];
@@ -158,6 +161,7 @@ std::vector<Evaluation> read_evaluation_log(const std::string& path, const LogHe
     e.index = static_cast<long>(col("index"));
     e.seed = static_cast<long>(col("seed"));
     e.ok = col("ok") != 0;
+    e.counted = !has_counted || col("counted") != 0;  // logs before the column: all counted
     e.objective = col("objective");
     e.wall_seconds = col("wall_seconds");
     e.macro.dem_runs = static_cast<int>(col("dem_runs"));

@@ -1,9 +1,11 @@
 // The analytic fake model of fake_model.hpp.
 #include "demcal/cal/fake_model.hpp"
 
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <thread>
 
 namespace demcal::cal {
 namespace {
@@ -93,6 +95,8 @@ std::vector<MacroResult> FakeModel::operator()(const std::vector<ModelInput>& in
   std::vector<MacroResult> out;
   for (const auto& in : inputs) {
     ++calls_;
+    if (options_.delay_seconds > 0)
+      std::this_thread::sleep_for(std::chrono::duration<double>(options_.delay_seconds));
     out.push_back(evaluate(in));
   }
   return out;

@@ -52,8 +52,11 @@ void Objective::prefill(const std::vector<Evaluation>& evaluations) {
     dem_runs_ += e.macro.dem_runs;
     consider_best(e);
   }
-  // The budget is of distinct evaluations: those in the log count once, replays are free.
-  points_asked_ = static_cast<long>(cache_.size());
+  // The budget is not charged here: a resumed run replays the optimizer from the start, and
+  // each point is charged when it is first asked for (logged or not), as in the uninterrupted
+  // run. So both have the same budget left at every step and take the same path; the replayed
+  // points cost no model run.
+  points_asked_ = 0;
 }
 
 std::vector<Evaluation> Objective::run_batch(const std::vector<Point>& points, long seed,
@@ -75,7 +78,16 @@ std::vector<Evaluation> Objective::run_batch(const std::vector<Point>& points, l
     std::vector<ModelInput> inputs;
     for (std::size_t k : todo) inputs.push_back(model_input(clipped[k], seed));
     const auto t0 = std::chrono::steady_clock::now();
-    std::vector<MacroResult> results = model_(inputs);
+    std::vector<MacroResult> results;
+    std::string model_error;
+    try {
+      results = model_(inputs);
+    } catch (const std::exception& e) {
+      // A model that throws (a DemError the model did not catch, a bad override) fails the
+      // points of this batch: they are logged and penalised, and the calibration goes on.
+      results.clear();
+      model_error = std::string("the model failed: ") + e.what();
+    }
     const double batch_seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     std::vector<Evaluation> fresh;
@@ -86,10 +98,17 @@ std::vector<Evaluation> Objective::run_batch(const std::vector<Point>& points, l
       e.fidelity = options_.fidelity;
       e.seed = seed;
       e.stage = stage;
+      e.counted = count;
       if (m < results.size()) {
         e.macro = std::move(results[m]);
       } else {
-        e.macro.failure = "the model returned no result for this point";
+        e.macro.failure =
+            model_error.empty() ? "the model returned no result for this point" : model_error;
+        e.macro.tests.resize(inputs[m].tests.size());
+        for (std::size_t j = 0; j < inputs[m].tests.size(); ++j) {
+          e.macro.tests[j].sigma_3 = inputs[m].tests[j].sigma_3;
+          e.macro.tests[j].failure = e.macro.failure;
+        }
       }
       e.residuals = compute_residuals(target_, weights_, e.macro, options_.penalty);
       e.ok = e.macro.ok;
@@ -114,7 +133,8 @@ std::vector<Evaluation> Objective::run_batch(const std::vector<Point>& points, l
   for (std::size_t k = 0; k < points.size(); ++k) {
     out[k] = cache_.at(keys[k]);
     const bool was_new = pending.count(keys[k]) && pending[keys[k]] == k;
-    if (count && was_new) ++points_asked_;  // cache hits (Ceres re-asks points) are free
+    // Each distinct point is charged once per process (Ceres re-asking a point is free).
+    if (count && charged_.insert(keys[k]).second) ++points_asked_;
     if (observer_) observer_(out[k], !was_new);
   }
   return out;

@@ -41,7 +41,11 @@ std::optional<TargetCurve> read_curve(const io::ConfigNode& test, const std::str
   curve.q_uncertainty = node->quantity("q_uncertainty", io::Dim::Pressure, io::Range::positive());
   curve.eps_v_uncertainty = node->number_or("eps_v_uncertainty", 0.005, io::Range::positive());
   if (curve.strain_min >= curve.strain_max)
-    node->diagnostics().error(node->path_of("strain_max"), "must be above strain_min");
+    node->diagnostics().error(node->path_of("strain_max"),
+                              "must be above strain_min (" +
+                                  io::format_quantity(curve.strain_min, io::Dim::Dimensionless) +
+                                  "), got " +
+                                  io::format_quantity(curve.strain_max, io::Dim::Dimensionless));
   if (file.empty()) return curve;
   curve.file = fs::path(file).is_absolute() ? file : (fs::path(base_dir) / file).string();
   try {

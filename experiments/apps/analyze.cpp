@@ -2,7 +2,8 @@
 // tables and written to DIR/analysis.h5 and CSV. The analysis itself lives in the library.
 //   analyze RESULTS.h5... [--out DIR]
 // All tests of all files are taken as one material (one envelope, one G(p) fit).
-// Exit codes: 0 ok, 2 bad input (missing or unreadable file, not a results file, no tests).
+// Exit codes (docs/exit_codes.md): 0 ok, 2 bad input (missing or unreadable file, not a
+// results file, no tests), 3 the outputs cannot be written.
 #include "demcal/exp/analysis/analyze.hpp"
 
 #include <cmath>
@@ -15,6 +16,7 @@
 #include "demcal/exp/analysis/triaxial_series_io.hpp"
 #include "demcal/io/atomic_file.hpp"
 #include "demcal/io/csv.hpp"
+#include "demcal/io/exit_code.hpp"
 #include "demcal/io/hdf5_file.hpp"
 #include "demcal/io/provenance.hpp"
 
@@ -26,7 +28,7 @@ namespace {
 int usage(const std::string& why) {
   std::cerr << "analyze: " << why << "\n"
             << "usage: analyze RESULTS.h5... [--out DIR]\n";
-  return 2;
+  return io::kExitBadInput;
 }
 
 // One test read from a results file, labelled "file:group" in messages.
@@ -271,6 +273,12 @@ int main(int argc, char** argv) {
     }
   }
   if (paths.empty()) return usage("no results file given");
+  try {
+    if (!out_dir.empty()) io::ensure_directory(out_dir);  // before reading, not after
+  } catch (const std::exception& e) {
+    std::cerr << "analyze: " << e.what() << "\n";
+    return io::exit_code_for(e);
+  }
 
   std::vector<InputTest> tests;
   std::vector<InputFile> files;
@@ -279,12 +287,12 @@ int main(int argc, char** argv) {
       read_results(p, tests, files);
     } catch (const std::exception& e) {
       std::cerr << "analyze: " << e.what() << "\n";
-      return 2;
+      return io::kExitBadInput;
     }
   }
   if (tests.empty()) {
     std::cerr << "analyze: no successful test in the input file(s)\n";
-    return 2;
+    return io::kExitBadInput;
   }
   if (files.size() > 1)
     for (InputTest& t : tests) t.label = std::to_string(t.file_index + 1) + ":" + t.group;
@@ -303,8 +311,8 @@ int main(int argc, char** argv) {
                    "plastic_flow .csv\n";
     } catch (const std::exception& e) {
       std::cerr << "analyze: cannot write results: " << e.what() << "\n";
-      return 2;
+      return io::kExitIoError;
     }
   }
-  return 0;
+  return io::kExitOk;
 }

@@ -2,8 +2,8 @@
 // time series (body states, wall forces and stresses, energies) to DIR/dem.h5 and CSV. This is
 // how verification cases run without C++; the scene format is in configs/scenes/verification/.
 //   dem run SCENE.yaml [--out DIR] [--quiet]
-// Exit codes: 0 ok, 1 the run stopped on an engine guard (output up to then is written),
-// 2 bad input.
+// Exit codes (docs/exit_codes.md): 0 ok, 1 the run stopped on an engine guard (output up to
+// then is written), 2 bad input, 3 the output cannot be written (checked before the run).
 #include <omp.h>
 
 #include <cmath>
@@ -16,6 +16,7 @@
 #include "demcal/exp/dem_scene.hpp"
 #include "demcal/io/atomic_file.hpp"
 #include "demcal/io/csv.hpp"
+#include "demcal/io/exit_code.hpp"
 #include "demcal/io/hdf5_file.hpp"
 #include "demcal/io/provenance.hpp"
 
@@ -31,7 +32,7 @@ constexpr const char* kConventions =
 int usage(const std::string& why) {
   std::cerr << "dem: " << why << "\n"
             << "usage: dem run SCENE.yaml [--out DIR] [--quiet]\n";
-  return 2;
+  return io::kExitBadInput;
 }
 
 // Named columns growing one row per sample.
@@ -249,7 +250,13 @@ int main(int argc, char** argv) {
     exp::build_world(scene, world);
   } catch (const std::exception& e) {
     std::cerr << "dem: " << e.what() << "\n";
-    return 2;
+    return io::kExitBadInput;
+  }
+  try {
+    if (!out_dir.empty()) io::ensure_directory(out_dir);  // before the run, not after it
+  } catch (const std::exception& e) {
+    std::cerr << "dem: " << e.what() << "\n";
+    return io::exit_code_for(e);
   }
   if (scene.threads > 0) omp_set_num_threads(scene.threads);
   std::printf("scene %s: %zu bodies, %zu planes%s, %zu stage(s)\n", scene.name.c_str(),
@@ -259,7 +266,7 @@ int main(int argc, char** argv) {
   Recorder rec(scene, world);
   std::vector<std::vector<std::string>> stage_log;
   std::string failure;
-  int rc = 0;
+  int rc = io::kExitOk;
   for (std::size_t k = 0; k < scene.stages.size(); ++k) {
     const exp::DemStageSpec& st = scene.stages[k];
     const long s0 = world.step_count();
@@ -275,7 +282,7 @@ int main(int argc, char** argv) {
       failure = e.what();
       stage_log.push_back({st.name, "error"});
       std::cerr << "dem: stage " << st.name << ": " << failure << "\n";
-      rc = 1;
+      rc = io::kExitRunFailed;
       break;
     }
   }
@@ -300,7 +307,7 @@ int main(int argc, char** argv) {
     std::cout << "wrote " << out_dir << "/dem.h5\n";
   } catch (const std::exception& e) {
     std::cerr << "dem: cannot write output: " << e.what() << "\n";
-    return 2;
+    return io::kExitIoError;
   }
   return rc;
 }

@@ -5,12 +5,14 @@
 //                               DIR/<test>_snapshots.h5 + .xdmf for ParaView)
 //            [--no-report]     (with --out, DIR/report/index.html + report.md with the plots
 //                               are written at the end unless this is given; see `report`)
-// Exit codes: 0 ok, 1 a test failed (unstable run), 2 bad input.
+// Exit codes (docs/exit_codes.md): 0 ok, 1 a test failed (unstable run), 2 bad input, 3 an
+// output cannot be written (checked before the run, so no run is lost to it).
 #include <omp.h>
 #include <unistd.h>
 
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <iostream>
 #include <map>
 #include <string>
@@ -18,7 +20,9 @@
 
 #include "demcal/exp/specimen.hpp"
 #include "demcal/exp/triaxial_output.hpp"
+#include "demcal/io/atomic_file.hpp"
 #include "demcal/io/config_node.hpp"
+#include "demcal/io/exit_code.hpp"
 #include "demcal/io/report_runner.hpp"
 #include "demcal/io/units.hpp"
 
@@ -31,7 +35,7 @@ int usage(const std::string& why) {
       << "usage: triaxial --scene FILE [--confining P]... [--fidelity "
          "ci|fast|standard|high|full] [--seed N] [--set PATH=VALUE]... [--out DIR] [--cycles] "
          "[--stop-after-peak] [--snapshots N] [--emit-target FILE.yaml] [--no-report] [--quiet]\n";
-  return 2;
+  return io::kExitBadInput;
 }
 }  // namespace
 
@@ -110,7 +114,18 @@ int main(int argc, char** argv) {
     scene = exp::load_scene(scene_file, overrides);
   } catch (const std::exception& e) {
     std::cerr << "triaxial: " << e.what() << "\n";
-    return 2;
+    return io::kExitBadInput;
+  }
+  // The output places are checked before hours of DEM, not after.
+  try {
+    if (!out_dir.empty()) io::ensure_directory(out_dir);
+    if (!emit_target.empty()) {
+      const std::filesystem::path parent = std::filesystem::path(emit_target).parent_path();
+      io::ensure_directory(parent.empty() ? "." : parent.string());
+    }
+  } catch (const std::exception& e) {
+    std::cerr << "triaxial: " << e.what() << "\n";
+    return io::exit_code_for(e);
   }
   if (pressures.empty()) pressures = scene.protocol.confining_pressures;
   std::printf("scene %s, fidelity %s, seed %ld, %zu test(s)\n", scene.name.c_str(),
@@ -120,7 +135,7 @@ int main(int argc, char** argv) {
     spec = exp::generate_specimen(scene);
   } catch (const std::exception& e) {
     std::cerr << "triaxial: specimen generation failed: " << e.what() << "\n";
-    return 1;
+    return io::kExitRunFailed;
   }
   for (const std::string& w : spec->warnings) std::cerr << "warning: " << w << "\n";
   std::printf("specimen: %zu balls, porosity %.4f, d50 %.1f mm, %ld generation steps\n",
@@ -135,7 +150,13 @@ int main(int argc, char** argv) {
     req.stop_after_peak = stop_after_peak;
     req.snapshot_every = snapshot_every;
     req.progress = !quiet && !parallel && isatty(2);
-    results[k] = exp::run_triaxial(scene, req, spec);
+    try {
+      results[k] = exp::run_triaxial(scene, req, spec);
+    } catch (const std::exception& e) {  // an exception must not leave the parallel region
+      results[k].ok = false;
+      results[k].failure = e.what();
+      results[k].summary.sigma_3 = pressures[k];
+    }
   }
   std::cout << exp::summary_table(results);
   if (!out_dir.empty()) {
@@ -145,7 +166,7 @@ int main(int argc, char** argv) {
       std::cout << "wrote " << out_dir << "/results.h5\n";
     } catch (const std::exception& e) {
       std::cerr << "triaxial: cannot write results: " << e.what() << "\n";
-      return 2;
+      return io::kExitIoError;
     }
   }
   if (!emit_target.empty()) {
@@ -154,12 +175,12 @@ int main(int argc, char** argv) {
       std::cout << "wrote synthetic target " << emit_target << "\n";
     } catch (const std::exception& e) {
       std::cerr << "triaxial: cannot write the target: " << e.what() << "\n";
-      return 2;
+      return io::kExitIoError;
     }
   }
   // After the results and the target: a missing python or matplotlib only warns.
   if (!out_dir.empty() && make_report) io::report_at_end("triaxial", out_dir);
   for (const auto& r : results)
-    if (!r.ok) return 1;
-  return 0;
+    if (!r.ok) return io::kExitRunFailed;
+  return io::kExitOk;
 }

@@ -121,7 +121,7 @@ dem::Vec3 quantity_vector_or_zero(const ConfigNode& n, const std::string& key, D
 dem::Servo parse_servo(const ConfigNode& s) {
   dem::Servo servo;
   servo.enabled = true;
-  servo.target_stress = s.quantity("target_stress", Dim::Pressure);
+  servo.target_stress = s.quantity("target_stress", Dim::Pressure, Range::non_negative());
   servo.gain_factor = s.number_or("gain", 0.5, Range{0.0, 1.0, true, false});
   servo.max_speed = s.quantity_or("max_speed", Dim::Velocity, 0.1, Range::positive());
   return servo;
@@ -153,17 +153,30 @@ DemPackingSpec parse_packing(const ConfigNode& n) {
   if (r.size() == 2 && r[0] <= r[1]) {
     p.radius_min = r[0];
     p.radius_max = r[1];
+  } else if (r.size() == 2) {
+    n.diagnostics().error(n.path_of("radius"), "expected [min, max] with min <= max, got min " +
+                                                   io::format_quantity(r[0], Dim::Length) +
+                                                   " above max " +
+                                                   io::format_quantity(r[1], Dim::Length));
   } else if (n.has("radius")) {
-    n.diagnostics().error(n.path_of("radius"), "expected [min, max] with min <= max");
+    n.diagnostics().error(n.path_of("radius"), "expected [min, max] with min <= max, got " +
+                                                   std::to_string(r.size()) + " value(s)");
   }
   const ConfigNode box = n.child("box");
   p.box_min = quantity_vector(box, "min", Dim::Length);
   p.box_max = quantity_vector(box, "max", Dim::Length);
-  for (int k = 0; k < 3; ++k)
-    if (p.box_max[k] - p.box_min[k] < 2.0 * p.radius_max) {
-      box.diagnostics().error(box.path(), "the box must be wider than the largest ball in x, y, z");
+  for (int k = 0; k < 3; ++k) {
+    const double width = p.box_max[k] - p.box_min[k];
+    if (width < 2.0 * p.radius_max) {
+      box.diagnostics().error(box.path(), std::string("the box must be wider than the largest "
+                                                      "ball (diameter ") +
+                                              io::format_quantity(2.0 * p.radius_max, Dim::Length) +
+                                              ") in x, y and z; it is " +
+                                              io::format_quantity(width, Dim::Length) + " in " +
+                                              "xyz"[k]);
       break;
     }
+  }
   p.density = n.quantity("density", Dim::Density, Range::positive());
   p.seed = n.integer("seed", Range::non_negative());
   return p;
@@ -293,7 +306,7 @@ DemScene parse_dem_scene(const YAML::Node& document, const std::string& source_n
       cyl.wall.law = wall_law(*c);
       if (c->has("height_between")) {
         const YAML::Node hb = c->raw()["height_between"];
-        if (hb.IsSequence() && hb.size() == 2) {
+        if (hb.IsSequence() && hb.size() == 2 && hb[0].IsScalar() && hb[1].IsScalar()) {
           cyl.height_between_a = hb[0].as<std::string>();
           cyl.height_between_b = hb[1].as<std::string>();
           for (const std::string& nm : {cyl.height_between_a, cyl.height_between_b})

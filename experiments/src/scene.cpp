@@ -41,24 +41,40 @@ Grading parse_grading(const io::ConfigNode& g) {
   out.name = g.string("name");
   out.matrix_cut = g.quantity("matrix_cut", Dim::Length, Range::positive());
   out.matrix_ball_diameter = g.quantity("matrix_ball_diameter", Dim::Length, Range::positive());
-  for (const io::ConfigNode& p : g.list("curve")) {
+  const auto len = [](double v) { return io::format_quantity(v, Dim::Length); };
+  if (out.matrix_cut > 0 && out.matrix_ball_diameter > out.matrix_cut)
+    g.diagnostics().error(g.path_of("matrix_ball_diameter"), "must not exceed matrix_cut (" +
+                                                                 len(out.matrix_cut) + "), got " +
+                                                                 len(out.matrix_ball_diameter));
+  const std::vector<io::ConfigNode> curve = g.list("curve");
+  for (const io::ConfigNode& p : curve) {
     out.diameter.push_back(p.quantity("diameter", Dim::Length, Range::positive()));
     out.percent_passing.push_back(p.number("passing", Range::closed(0.0, 100.0)));
   }
+  if (g.has("curve") && curve.size() < 2)
+    g.diagnostics().error(g.path_of("curve"),
+                          "needs at least two points, got " + std::to_string(curve.size()));
   for (std::size_t k = 1; k < out.diameter.size(); ++k) {
+    const std::string at = g.path_of("curve") + "[" + std::to_string(k) + "]";
     if (!(out.diameter[k] > out.diameter[k - 1]))
-      g.diagnostics().error(g.path_of("curve") + "[" + std::to_string(k) + "].diameter",
-                            "diameters must increase along the curve");
+      g.diagnostics().error(at + ".diameter", "diameters must increase along the curve, got " +
+                                                  len(out.diameter[k]) + " after " +
+                                                  len(out.diameter[k - 1]));
     if (out.percent_passing[k] < out.percent_passing[k - 1])
-      g.diagnostics().error(g.path_of("curve") + "[" + std::to_string(k) + "].passing",
-                            "percent passing must not decrease along the curve");
+      g.diagnostics().error(
+          at + ".passing", "percent passing must not decrease along the curve, got " +
+                               io::format_quantity(out.percent_passing[k], Dim::Dimensionless) +
+                               " after " +
+                               io::format_quantity(out.percent_passing[k - 1], Dim::Dimensionless));
   }
   if (!out.percent_passing.empty() && out.percent_passing.back() != 100.0)
-    g.diagnostics().error(g.path_of("curve"), "the last point must pass 100 %");
+    g.diagnostics().error(g.path_of("curve"),
+                          "the last point must pass 100 %, got " +
+                              io::format_quantity(out.percent_passing.back(), Dim::Dimensionless));
   if (!out.diameter.empty() && std::abs(out.diameter.front() - out.matrix_cut) > 1e-9)
     g.diagnostics().error(g.path_of("curve"), "the curve must start at the matrix cut size (" +
-                                                  io::format_quantity(out.matrix_cut, Dim::Length) +
-                                                  ")");
+                                                  len(out.matrix_cut) + "), got " +
+                                                  len(out.diameter.front()));
   return out;
 }
 
@@ -131,8 +147,16 @@ Scene parse_scene(const YAML::Node& document, const std::string& source_name,
     pr.diagnostics().error(pr.path_of("confining_pressures"), "at least one pressure is needed");
   s.protocol.max_axial_strain =
       pr.number_or("max_axial_strain", 0.15, Range{0.0, 0.5, true, false});
-  if (pr.has("cycle_fractions"))
+  if (pr.has("cycle_fractions")) {
     s.protocol.cycle_fractions = pr.number_list("cycle_fractions", Range{0.0, 1.0, true, true});
+    const std::vector<double>& f = s.protocol.cycle_fractions;
+    for (std::size_t k = 1; k < f.size(); ++k)
+      if (!(f[k] > f[k - 1]))
+        pr.diagnostics().error(pr.path_of("cycle_fractions") + "[" + std::to_string(k) + "]",
+                               "the fractions of the peak must increase, got " +
+                                   io::format_quantity(f[k], Dim::Dimensionless) + " after " +
+                                   io::format_quantity(f[k - 1], Dim::Dimensionless));
+  }
   s.protocol.cycle_unload_fraction =
       pr.number_or("cycle_unload_fraction", 0.7, Range{0.0, 1.0, false, true});
   s.protocol.consolidation_tolerance =
@@ -161,8 +185,14 @@ Scene parse_scene(const YAML::Node& document, const std::string& source_name,
   if (!s.specimen.grading_name.empty()) {
     const std::string file = config_root + "/gradings/" + s.specimen.grading_name + ".yaml";
     if (!std::filesystem::exists(file)) {
-      diag.error("specimen.grading",
-                 "no grading \"" + s.specimen.grading_name + "\" (looked for " + file + ")");
+      std::string known;
+      std::error_code ec;
+      for (const auto& e : std::filesystem::directory_iterator(config_root + "/gradings", ec))
+        if (e.path().extension() == ".yaml")
+          known += (known.empty() ? "" : ", ") + e.path().stem().string();
+      diag.error("specimen.grading", "no grading \"" + s.specimen.grading_name + "\" (looked for " +
+                                         file + "; known: " + (known.empty() ? "none" : known) +
+                                         ")");
     } else {
       io::Diagnostics gdiag;
       io::ConfigNode g = io::load_config_file(file, gdiag);

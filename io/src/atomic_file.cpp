@@ -12,11 +12,13 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "demcal/io/io_error.hpp"
+
 namespace demcal::io {
 namespace {
 
 [[noreturn]] void fail(const std::string& path, const std::string& what, int err) {
-  throw std::runtime_error("cannot write \"" + path + "\": " + what + ": " + std::strerror(err));
+  throw IoError("cannot write \"" + path + "\": " + what + ": " + std::strerror(err));
 }
 
 }  // namespace
@@ -56,13 +58,13 @@ void ensure_directory(const std::string& dir) {
   std::error_code ec;
   if (fs::exists(dir, ec)) {
     if (!fs::is_directory(dir, ec)) {
-      throw std::runtime_error("cannot use \"" + dir + "\" as a directory: it is a file");
+      throw IoError("cannot use \"" + dir + "\" as a directory: it is a file");
     }
   } else if (!fs::create_directories(dir, ec) && ec) {
-    throw std::runtime_error("cannot create directory \"" + dir + "\": " + ec.message());
+    throw IoError("cannot create directory \"" + dir + "\": " + ec.message());
   }
   if (::access(dir.c_str(), W_OK | X_OK) != 0) {
-    throw std::runtime_error("directory \"" + dir + "\" is not writable: " + std::strerror(errno));
+    throw IoError("directory \"" + dir + "\" is not writable: " + std::strerror(errno));
   }
 }
 

@@ -12,6 +12,8 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "demcal/io/io_error.hpp"
+
 namespace demcal::io {
 namespace {
 
@@ -205,8 +207,8 @@ H5Writer::H5Writer(std::string path)
   H5Pset_link_creation_order(fcpl.get(), H5P_CRT_ORDER_TRACKED | H5P_CRT_ORDER_INDEXED);
   file_ = H5Fcreate(temp_path_.c_str(), H5F_ACC_TRUNC, fcpl.get(), fapl.get());
   if (file_ < 0) {
-    throw std::runtime_error("HDF5 file \"" + path_ + "\": cannot create temporary file \"" +
-                             temp_path_ + "\"");
+    throw IoError("HDF5 file \"" + path_ + "\": cannot create temporary file \"" + temp_path_ +
+                  "\"");
   }
 }
 
@@ -447,13 +449,16 @@ void H5Writer::commit() {
   check_open("commit");
   herr_t rc = H5Fclose(static_cast<hid_t>(file_));
   file_ = -1;
-  if (rc < 0) fail(path_, "cannot close temporary file \"" + temp_path_ + "\"");
+  if (rc < 0)
+    throw IoError("HDF5 file \"" + path_ + "\": cannot close temporary file \"" + temp_path_ +
+                  "\"");
   fsync_path(temp_path_, O_RDONLY);
   if (std::rename(temp_path_.c_str(), path_.c_str()) != 0) {
     const std::string why = std::strerror(errno);
     std::remove(temp_path_.c_str());
     committed_ = true;
-    fail(path_, "cannot rename \"" + temp_path_ + "\" onto it: " + why);
+    throw IoError("HDF5 file \"" + path_ + "\": cannot rename \"" + temp_path_ +
+                  "\" onto it: " + why);
   }
   committed_ = true;
   std::filesystem::path dir = std::filesystem::path(path_).parent_path();

@@ -9,6 +9,23 @@ demcal_add_test(NAME test_calibrate
     test_twin_experiment.cpp
   LIBS demcal_calibrate)
 
+# calibrate_bad_input: exit codes and messages of `calibrate` on bad input (no optimizer runs).
+add_test(NAME calibrate_bad_input
+         COMMAND ${CMAKE_COMMAND} -DCALIBRATE=$<TARGET_FILE:calibrate> -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/calibrate_bad_input
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input.cmake)
+set_tests_properties(calibrate_bad_input PROPERTIES LABELS unit TIMEOUT 120)
+
+# calibration_kill_resume: SIGKILL at seeded moments, restart, compare with an uninterrupted
+# run (tests/calibrate/cli/kill_resume.sh; the fake model with a delay stands in for the DEM).
+add_executable(calibration_log_check cli/log_check.cpp)
+target_link_libraries(calibration_log_check PRIVATE demcal_calibrate demcal_warnings)
+add_test(NAME calibration_kill_resume
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/kill_resume.sh $<TARGET_FILE:calibrate>
+                 $<TARGET_FILE:calibration_log_check> ${CMAKE_CURRENT_SOURCE_DIR}/cli/kill_resume.yaml
+                 ${CMAKE_CURRENT_BINARY_DIR}/kill_resume 20261213 8)
+set_tests_properties(calibration_kill_resume PROPERTIES LABELS unit TIMEOUT 120)
+
 # The CI calibration check on the DEM (DESIGN.md §8, issue 6): ci fidelity, from 3 deg and
 # 30 kPa away, must end within 1.0 deg and 0.02 MPa of the group-B envelope.
 # It starts from an empty run directory each time: a leftover log would be resumed and the

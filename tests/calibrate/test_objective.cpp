@@ -6,6 +6,7 @@
 #include <set>
 
 #include "demcal/cal/calibration.hpp"
+#include "demcal/dem/errors.hpp"
 #include "fake_setup.hpp"
 
 using namespace demcal;
@@ -104,6 +105,47 @@ TEST(Objective, FailedRunIsRecordedPenalisedAndTheOptimizerGoesOn) {
   for (const auto& e : logged)
     if (!e.ok && e.failure.find("overlap") != std::string::npos) found_failure = true;
   EXPECT_TRUE(found_failure);
+}
+
+// A model that throws the engine's DemError (as a DEM run does when a guard stops it) must not
+// end the calibration: the batch is logged as failed with the DemError's message, penalised,
+// and the optimizer goes on to the truth. Reference: the fake model's known truth (mu 0.5).
+TEST(Objective, ThrownDemErrorIsLoggedAsFailedWithItsReason) {
+  auto fake = std::make_shared<FakeModel>(FakeModelOptions{.noise = 0.0, .failure = {}});
+  long thrown = 0;
+  BatchModel model = [&](const std::vector<ModelInput>& inputs) {
+    for (const auto& in : inputs)
+      if (in.values.at("materials.ball_ball.friction") > 0.6) {
+        ++thrown;
+        throw dem::DemError(dem::DemError::Kind::NonFinite,
+                            "non-finite velocity of body 12 at step 345 (stage shearing)");
+      }
+    return (*fake)(inputs);
+  };
+  Objective obj(test::twin_space(), test::twin_target(), {}, model, options(300));
+  const std::string dir = temp_dir("thrown");
+  auto log = std::make_shared<EvaluationLog>(dir + "/log.h5", header(obj));
+  obj.set_log(log);
+  const Evaluation bad = obj.evaluate({0.9, 2e8, 0.35e6, 0.2}, "probe");
+  EXPECT_FALSE(bad.ok);
+  EXPECT_EQ(bad.failure,
+            "the model failed: non-finite velocity of body 12 at step 345 (stage shearing)");
+  ASSERT_EQ(bad.macro.tests.size(), 5u);
+  EXPECT_EQ(bad.macro.tests[2].failure, bad.failure);
+  ASSERT_FALSE(bad.residuals.empty());
+  for (double r : bad.residuals) EXPECT_EQ(r, obj.options().penalty);
+
+  const CalibrationResult res = run_calibration(obj, config("bobyqa", 300));
+  ASSERT_TRUE(res.ok);
+  EXPECT_NEAR(res.best.x[0], 0.5, 0.025);
+  EXPECT_GE(thrown, 1);
+  // Read back from the file: the failed evaluation is there, with its reason and penalty.
+  const auto logged = read_evaluation_log(dir + "/log.h5", header(obj));
+  ASSERT_FALSE(logged.empty());
+  EXPECT_FALSE(logged.front().ok);
+  EXPECT_EQ(logged.front().failure, bad.failure);
+  EXPECT_EQ(logged.front().objective, bad.objective);
+  EXPECT_EQ(logged.front().macro.tests[0].failure, bad.failure);
 }
 
 TEST(Objective, BoundsAreNeverLeft) {

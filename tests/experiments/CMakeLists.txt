@@ -42,3 +42,20 @@ add_test(NAME sensitivity_cli
 set_tests_properties(sensitivity_cli PROPERTIES LABELS unit TIMEOUT 300)
 # The sensitivity study without DEM: executor, log records, influence rule, Morris effects.
 demcal_add_test(NAME test_sensitivity SOURCES test_sensitivity.cpp LIBS demcal_experiments)
+
+# Bad input in triaxial scenes, gradings and `dem run` scenes: paths, values, allowed ranges.
+demcal_add_test(NAME test_scene_validation
+  SOURCES test_scene_validation.cpp
+  LIBS demcal_experiments)
+
+# cli_bad_input: exit codes and messages of triaxial, dem, analyze and dem_bench on bad input.
+set(_bench_arg "")
+if(TARGET dem_bench)
+  set(_bench_arg -DDEM_BENCH=$<TARGET_FILE:dem_bench>)
+endif()
+add_test(NAME cli_bad_input
+  COMMAND ${CMAKE_COMMAND} -DTRIAXIAL=$<TARGET_FILE:triaxial> -DDEM=$<TARGET_FILE:dem>
+          -DANALYZE=$<TARGET_FILE:analyze> ${_bench_arg} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
+          -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli_bad_input
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input.cmake)
+set_tests_properties(cli_bad_input PROPERTIES LABELS unit TIMEOUT 120)

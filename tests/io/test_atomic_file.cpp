@@ -8,6 +8,8 @@
 #include <fstream>
 
 #include "demcal/io/atomic_file.hpp"
+#include "demcal/io/exit_code.hpp"
+#include "demcal/io/hdf5_file.hpp"
 #include "temp_dir.hpp"
 
 namespace demcal::io {
@@ -87,6 +89,38 @@ TEST(AtomicFile, EnsureDirectory) {
   }
   EXPECT_THROW(ensure_directory(file + "/sub"), std::runtime_error);
   EXPECT_THROW(read_text_file(tmp.file("absent")), std::runtime_error);
+}
+
+// The as-root alternative to the permission test: an output under a regular file. Every
+// writer throws IoError (the programs' exit code 3) naming the path and the system's reason.
+TEST(AtomicFile, OutputUnderARegularFileIsAnIoErrorForEveryWriter) {
+  testing::TempDir tmp;
+  const std::string blocker = tmp.file("a_file");
+  std::ofstream(blocker) << "x";
+  try {
+    ensure_directory(blocker + "/run");
+    FAIL();
+  } catch (const IoError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "cannot create directory \"" + blocker + "/run\": Not a directory");
+    EXPECT_EQ(exit_code_for(e), kExitIoError);
+  }
+  EXPECT_THROW(write_text_atomic(blocker + "/report.md", "x"), IoError);
+  try {
+    H5Writer w(blocker + "/log.h5");
+    FAIL();
+  } catch (const IoError& e) {
+    EXPECT_NE(std::string(e.what()).find(blocker + "/log.h5"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(read_text_file(blocker), "x");  // the blocker itself is untouched
+}
+
+TEST(ExitCode, ExceptionsMapToTheDocumentedCodes) {
+  EXPECT_EQ(exit_code_for(ConfigError("bad")), kExitBadInput);
+  EXPECT_EQ(exit_code_for(IoError("disk")), kExitIoError);
+  EXPECT_EQ(exit_code_for(std::runtime_error("unstable")), kExitRunFailed);
+  EXPECT_EQ(int(kExitOk), 0);
+  EXPECT_EQ(int(kExitCheckFailed), 4);
 }
 
 }  // namespace

@@ -36,6 +36,7 @@ struct CalibrationConfig {
   std::string target;         // target name (configs/targets/<name>.yaml) or file
   std::string model = "dem";  // dem | fake (the analytic stand-in, for twin experiments)
   double fake_noise = 0.0;    // relative noise of the fake model
+  double fake_delay = 0.0;    // s, wall time of one fake evaluation (kill-and-resume test)
   std::string fidelity = "ci";
   std::vector<long> seeds{1};  // the first is fitted; the others give the seed spread
   ParameterSpace space;

@@ -22,6 +22,9 @@ struct Evaluation {
   std::string failure;
   double wall_seconds = 0;
   std::string stage;  // optimizer stage that asked for it ("ceres", "bobyqa", "crs2", ...)
+  // Whether it counted against the evaluation budget (uncertainty and seed-spread points do
+  // not); a resumed run restores the budget from it.
+  bool counted = true;
 };
 
 // The cache key: exact bit patterns of x, fidelity and seed.

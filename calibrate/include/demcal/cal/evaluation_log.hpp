@@ -12,7 +12,7 @@ namespace demcal::cal {
 // Layout of log.h5 (readable from h5py):
 //   /                   attributes: version_line, target, fidelity, n_parameters, n_tests,
 //                       n_residuals, parameter_paths (";"-joined), residual_names (";"-joined)
-//   /evaluations        table: index, seed, ok, objective, wall_seconds, dem_runs, phi_rad,
+//   /evaluations        table: index, seed, ok, counted, objective, wall_seconds, dem_runs, phi_rad,
 //                       c_Pa, x_<i> (SI), then per test j: ok_<j>, sigma_3_<j>, q_f_<j>,
 //                       eps_1_f_<j>, eps_v_end_<j>, G_<j>, then r_<k> per residual
 //   /text/fidelity, /text/failure, /text/stage, /text/test_failure_<j>: one line per evaluation
@@ -42,7 +42,7 @@ class EvaluationLog {
   std::vector<Evaluation> evaluations_;
 };
 
-// Reads a log written by EvaluationLog. Throws std::runtime_error if the file's parameter paths
+// Reads a log written by EvaluationLog. Throws io::ConfigError if the file's parameter paths
 // or residual layout differ from `expected` (a different calibration in the same --out dir).
 std::vector<Evaluation> read_evaluation_log(const std::string& path, const LogHeader& expected);
 

@@ -27,6 +27,9 @@ struct FakeModelOptions {
   double noise = 0.0;  // relative standard deviation
   // Inputs for which this returns a non-empty reason fail as an unstable DEM run would.
   std::function<std::string(const ModelInput&)> failure;
+  // Wall time each parameter set takes, as a DEM run would: gives the kill-and-resume test
+  // moments inside the run to kill it at. The results do not depend on it.
+  double delay_seconds = 0.0;
 };
 
 class FakeModel {

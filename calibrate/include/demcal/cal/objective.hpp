@@ -9,6 +9,7 @@
 #include <map>
 #include <memory>
 #include <unordered_map>
+#include <unordered_set>
 
 #include "demcal/cal/evaluation.hpp"
 #include "demcal/cal/evaluation_log.hpp"
@@ -42,7 +43,9 @@ class Objective {
   // The same at another seed (for the seed-to-seed spread); not counted against the budget.
   Evaluation evaluate_at_seed(const Point& point, long seed, const std::string& stage);
 
-  // Fills the cache with evaluations of an earlier run (resume). Their indices continue.
+  // Fills the cache with evaluations of an earlier run (resume). Their indices continue. The
+  // budget is charged as the optimizer asks for them again, so a resumed run replays the
+  // uninterrupted run's path (and its budget) exactly, without running the model for them.
   void prefill(const std::vector<Evaluation>& evaluations);
   void set_log(std::shared_ptr<EvaluationLog> log) { log_ = std::move(log); }
   // Called after each evaluation, new or cached (progress output).
@@ -81,6 +84,7 @@ class Objective {
   std::vector<std::string> residual_names_;
   std::vector<TestRequest> requests_;
   std::unordered_map<std::string, Evaluation> cache_;
+  std::unordered_set<std::string> charged_;  // keys charged to the budget in this process
   std::shared_ptr<EvaluationLog> log_;
   std::function<void(const Evaluation&, bool)> observer_;
   std::chrono::steady_clock::time_point started_;

@@ -6,11 +6,11 @@
 namespace demcal::io {
 
 // Writes `text` to path + ".tmp.<pid>" in the same directory, flushes it to disk and renames
-// it onto `path`. Throws std::runtime_error naming the path and the system's reason
+// it onto `path`. Throws IoError (io_error.hpp) naming the path and the system's reason
 // (strerror) on failure, e.g. a missing or unwritable directory; the temp file is removed.
 void write_text_atomic(const std::string& path, const std::string& text);
 
-// Creates `dir` and its parents if needed. Throws std::runtime_error naming `dir` if it exists
+// Creates `dir` and its parents if needed. Throws IoError naming `dir` if it exists
 // but is not a directory, cannot be created, or is not writable.
 void ensure_directory(const std::string& dir);
 

@@ -25,7 +25,8 @@ namespace demcal::io {
 // Nothing appears under the final path until commit(): data goes to path + ".tmp.<pid>", which
 // commit() closes, flushes to disk and renames onto path (replacing any previous file). A
 // writer destroyed without commit() removes its temp file. Errors throw std::runtime_error
-// naming the file and the object.
+// naming the file and the object; failing to create, close or rename the file throws IoError
+// (io_error.hpp), a runtime_error too.
 class H5Writer {
  public:
   explicit H5Writer(std::string path);

@@ -1,0 +1,257 @@
+// Bad input in triaxial scenes, gradings and `dem run` scenes: every problem is reported at
+// once, each with its YAML path, the value given and what is allowed. The reference is the
+// scene schema (configs/scenes/weng2013_groupB.yaml, configs/scenes/verification/README.md)
+// and the ranges stated in scene.cpp, contact_law_config.cpp and dem_scene.cpp.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "demcal/exp/dem_scene.hpp"
+#include "demcal/exp/scene.hpp"
+#include "demcal/io/diagnostics.hpp"
+
+using namespace demcal;
+
+namespace {
+
+const std::string kConfigs = std::string(DEMCAL_SOURCE_DIR) + "/configs";
+
+YAML::Node group_b() {
+  return YAML::LoadFile(kConfigs + "/scenes/weng2013_groupB.yaml");
+}
+
+// The problems of parsing `doc` as "path: message" lines; empty when it parses.
+std::vector<std::string> scene_problems(const YAML::Node& doc, const std::string& root = kConfigs) {
+  try {
+    exp::parse_scene(doc, "scene.yaml", root);
+  } catch (const io::ConfigError& e) {
+    std::vector<std::string> out;
+    for (const io::Problem& p : e.problems()) out.push_back(p.path + ": " + p.message);
+    return out;
+  }
+  return {};
+}
+
+std::vector<std::string> dem_problems(const std::string& text) {
+  try {
+    exp::parse_dem_scene(YAML::Load(text), "dem.yaml");
+  } catch (const io::ConfigError& e) {
+    std::vector<std::string> out;
+    for (const io::Problem& p : e.problems()) out.push_back(p.path + ": " + p.message);
+    return out;
+  }
+  return {};
+}
+
+std::string joined(const std::vector<std::string>& v) {
+  std::string s;
+  for (const auto& x : v) s += x + "\n";
+  return s;
+}
+
+// True if one line of `problems` is exactly `line`.
+bool has(const std::vector<std::string>& problems, const std::string& line) {
+  return std::find(problems.begin(), problems.end(), line) != problems.end();
+}
+
+class TempRoot {
+ public:
+  TempRoot() {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    path_ = std::filesystem::path(::testing::TempDir()) /
+            ("demcal_scene_" + std::to_string(::getpid()) + "_" + info->name());
+    std::filesystem::remove_all(path_);
+    std::filesystem::create_directories(path_ / "gradings");
+  }
+  ~TempRoot() {
+    std::error_code ec;
+    std::filesystem::remove_all(path_, ec);
+  }
+  void write(const std::string& rel, const std::string& text) const {
+    std::ofstream(path_ / rel) << text;
+  }
+  std::string str() const { return path_.string(); }
+  std::filesystem::path path() const { return path_; }
+
+ private:
+  std::filesystem::path path_;
+};
+
+}  // namespace
+
+TEST(SceneValidation, ShippedScenesParse) {
+  EXPECT_TRUE(scene_problems(group_b()).empty()) << joined(scene_problems(group_b()));
+  EXPECT_TRUE(scene_problems(YAML::LoadFile(kConfigs + "/scenes/weng2013_groupA.yaml")).empty());
+}
+
+// Ten mistakes in one scene: all ten come back at once, each with path, value and rule.
+TEST(SceneValidation, EveryProblemAtOnceWithPathValueAndRange) {
+  YAML::Node doc = group_b();
+  doc["materials"]["density"] = "2150 kg";                     // wrong unit
+  doc["materials"]["ball_ball"]["effective_modulus"] = "200";  // no unit
+  doc["materials"]["ball_ball"]["friction"] = "-0.3";
+  doc["materials"]["ball_ball"]["kappa"] = "0";
+  doc["materials"]["ball_ball"]["normal_damping"] = "1.0";
+  doc["materials"]["ball_ball"]["bond"]["gap"] = "-1 mm";
+  doc["specimen"]["porosity"] = "0.7";
+  doc["specimen"]["fidelity"] = "ultra";
+  doc["numerics"]["local_damping"] = "1.0";
+  doc["numerics"]["timestep_safety"] = "1.5";
+  const auto p = scene_problems(doc);
+  EXPECT_EQ(p.size(), 10u) << joined(p);
+  EXPECT_TRUE(has(p, "materials.ball_ball.friction: must be >= 0, got -0.3")) << joined(p);
+  EXPECT_TRUE(has(p, "materials.ball_ball.kappa: must be > 0, got 0")) << joined(p);
+  EXPECT_TRUE(has(p, "materials.ball_ball.normal_damping: must be in [0, 0.999], got 1.0"))
+      << joined(p);
+  EXPECT_TRUE(has(p, "materials.ball_ball.bond.gap: must be >= 0 m, got -1 mm")) << joined(p);
+  EXPECT_TRUE(has(p, "specimen.porosity: must be in [0.05, 0.6], got 0.7")) << joined(p);
+  EXPECT_TRUE(has(p, "numerics.local_damping: must be in [0, 0.99], got 1.0")) << joined(p);
+  EXPECT_TRUE(has(p, "numerics.timestep_safety: must be in (0, 1], got 1.5")) << joined(p);
+  const std::string all = joined(p);
+  EXPECT_NE(all.find("materials.ball_ball.effective_modulus: expected a pressure"),
+            std::string::npos)
+      << all;
+  EXPECT_NE(all.find("materials.density: "), std::string::npos) << all;
+  EXPECT_NE(all.find("\"2150 kg\""), std::string::npos) << all;
+  // The unknown fidelity lists the known levels.
+  EXPECT_NE(all.find("specimen.fidelity: must be one of \"ci\", \"fast\", \"standard\", \"high\", "
+                     "\"full\", got \"ultra\""),
+            std::string::npos)
+      << all;
+}
+
+TEST(SceneValidation, RelationsAndUnknownKeys) {
+  YAML::Node doc = group_b();
+  doc["protocol"]["cycle_fractions"] = YAML::Load("[0.55, 0.30]");
+  doc["materials"]["ball_facet"]["frictin"] = "0.3";
+  doc["materials"]["ball_facet"]["bond"] = YAML::Load("{gap: 1 mm}");
+  const auto p = scene_problems(doc);
+  EXPECT_TRUE(has(p,
+                  "protocol.cycle_fractions[1]: the fractions of the peak must increase, got 0.3 "
+                  "after 0.55"))
+      << joined(p);
+  const std::string all = joined(p);
+  EXPECT_NE(all.find("materials.ball_facet.frictin: unknown key (allowed: "), std::string::npos)
+      << all;
+  EXPECT_NE(all.find("materials.ball_facet.bond: unknown key"), std::string::npos) << all;
+}
+
+TEST(SceneValidation, UnknownGradingListsTheKnownOnes) {
+  YAML::Node doc = group_b();
+  doc["specimen"]["grading"] = "toukoshan";
+  const auto p = scene_problems(doc);
+  ASSERT_EQ(p.size(), 1u) << joined(p);
+  EXPECT_NE(p[0].find("specimen.grading: no grading \"toukoshan\""), std::string::npos) << p[0];
+  EXPECT_NE(p[0].find("known: toukoshan_gravel"), std::string::npos) << p[0];
+}
+
+// A grading with three broken relations, in its own file: its own paths, all three at once.
+TEST(SceneValidation, GradingRelations) {
+  TempRoot root;
+  root.write("gradings/bad.yaml", R"(
+name: bad
+matrix_cut: 4.75 mm
+matrix_ball_diameter: 6 mm
+curve:
+  - {diameter: 4.75 mm, passing: 20}
+  - {diameter: 19 mm, passing: 60}
+  - {diameter: 9.5 mm, passing: 50}
+  - {diameter: 25 mm, passing: 90}
+)");
+  YAML::Node doc = group_b();
+  doc["specimen"]["grading"] = "bad";
+  try {
+    exp::parse_scene(doc, "scene.yaml", root.str());
+    FAIL() << "a bad grading parsed";
+  } catch (const io::ConfigError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("4 problems in " + root.str() + "/gradings/bad.yaml"), std::string::npos)
+        << what;
+    EXPECT_NE(what.find("matrix_ball_diameter: must not exceed matrix_cut (4.75 mm), got 6 mm"),
+              std::string::npos)
+        << what;
+    EXPECT_NE(what.find("curve[2].diameter: diameters must increase along the curve, got 9.5 mm "
+                        "after 19 mm"),
+              std::string::npos)
+        << what;
+    EXPECT_NE(what.find("curve[2].passing: percent passing must not decrease along the curve, "
+                        "got 50 after 60"),
+              std::string::npos)
+        << what;
+    EXPECT_NE(what.find("curve: the last point must pass 100 %, got 90"), std::string::npos)
+        << what;
+  }
+}
+
+TEST(SceneValidation, MissingSceneFileIsAConfigError) {
+  try {
+    exp::load_scene("/nonexistent/scene.yaml");
+    FAIL();
+  } catch (const io::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/scene.yaml"), std::string::npos);
+  }
+}
+
+TEST(DemSceneValidation, ShippedVerificationScenesParse) {
+  for (const char* f : {"two_sphere_impact.yaml", "sphere_sliding_on_plane.yaml"})
+    EXPECT_NO_THROW(exp::load_dem_scene(kConfigs + "/scenes/verification/" + f)) << f;
+}
+
+TEST(DemSceneValidation, PackingWallsAndStagesAllAtOnce) {
+  const auto p = dem_problems(R"(
+name: bad
+contacts:
+  ball_ball: {model: linear, kn: 1e5 N/m, ks: -1 N/m, friction: 0.5, shear_damping: 1}
+  ball_wall: {model: linear, effective_modulus: 0 Pa, friction: 0.3}
+packing:
+  count: 10
+  radius: [5 mm, 2 mm]
+  box: {min: ["0 m", "0 m", "0 m"], max: ["1 m", "1 m", "1 m"]}
+  density: 2500 kg/m3
+  seed: 1
+walls:
+  planes:
+    - {name: floor, point: ["0 m", "0 m", "0 m"], normal: [0, 0, 0],
+       servo: {target_stress: -5 kPa, gain: 2}}
+  cylinder: {center: ["0 m", "0 m"], radius: 0.1 m, height_between: [{a: 1}, floor]}
+stages:
+  - {name: s, steps: 10, time: 1 s}
+)");
+  const std::string all = joined(p);
+  EXPECT_TRUE(has(p, "contacts.ball_ball.ks: must be >= 0 N/m, got -1 N/m")) << all;
+  EXPECT_TRUE(has(p, "contacts.ball_ball.shear_damping: must be in [0, 0.999], got 1")) << all;
+  EXPECT_TRUE(has(p, "contacts.ball_wall.effective_modulus: must be > 0 Pa, got 0 Pa")) << all;
+  EXPECT_TRUE(has(p,
+                  "packing.radius: expected [min, max] with min <= max, got min 5 mm above max "
+                  "2 mm"))
+      << all;
+  EXPECT_TRUE(has(p, "walls.planes[0].normal: must not be the zero vector")) << all;
+  EXPECT_TRUE(has(p, "walls.planes[0].servo.target_stress: must be >= 0 Pa, got -5 kPa")) << all;
+  EXPECT_TRUE(has(p, "walls.planes[0].servo.gain: must be in (0, 1], got 2")) << all;
+  EXPECT_TRUE(has(p, "walls.cylinder.height_between: expected [plane_a, plane_b]")) << all;
+  EXPECT_TRUE(has(p, "stages[0]: give exactly one of steps and time")) << all;
+  EXPECT_EQ(p.size(), 9u) << all;
+}
+
+TEST(DemSceneValidation, BoxSmallerThanTheBalls) {
+  const auto p = dem_problems(R"(
+name: bad
+contacts:
+  ball_ball: {model: linear, effective_modulus: 100 MPa, friction: 0.5}
+packing:
+  count: 10
+  radius: [2 mm, 5 mm]
+  box: {min: ["0 m", "0 m", "0 m"], max: ["1 m", "8 mm", "1 m"]}
+  density: 2500 kg/m3
+  seed: 1
+stages:
+  - {steps: 10}
+)");
+  EXPECT_TRUE(has(p,
+                  "packing.box: the box must be wider than the largest ball (diameter 10 mm) in x, "
+                  "y and z; it is 8 mm in y"))
+      << joined(p);
+}
