@@ -142,6 +142,17 @@ struct DemModel {
       }
       for (std::size_t j = 0; j < inputs[k].tests.size(); ++j) list.push_back({k, j});
     }
+    // Tests still running per input: the last one to finish hands the input's result on.
+    std::vector<std::size_t> remaining(inputs.size(), 0);
+    for (const Task& t : list) ++remaining[t.input];
+    std::mutex done_mutex;
+    const auto finish_input = [&](std::size_t k) {
+      out[k].dem_runs = static_cast<int>(inputs[k].tests.size());
+      MacroResult r = out[k];
+      finish_macro(r);
+      r.wall_seconds = seconds_since(t0);
+      if (inputs[k].on_done) inputs[k].on_done(r);
+    };
     parallel_for(list.size(), threads, [&](std::size_t i) {
       const auto [k, j] = list[i];
       exp::Scene scene = *scenes[k];
@@ -164,6 +175,8 @@ struct DemModel {
         out[k].tests[j].ok = false;
         out[k].tests[j].failure = e.what();
       }
+      std::lock_guard lock(done_mutex);
+      if (--remaining[k] == 0) finish_input(k);
     });
     for (std::size_t k = 0; k < inputs.size(); ++k) {
       out[k].dem_runs = scenes[k] ? static_cast<int>(inputs[k].tests.size()) : 0;

@@ -98,6 +98,7 @@ std::vector<MacroResult> FakeModel::operator()(const std::vector<ModelInput>& in
     if (options_.delay_seconds > 0)
       std::this_thread::sleep_for(std::chrono::duration<double>(options_.delay_seconds));
     out.push_back(evaluate(in));
+    if (in.on_done) in.on_done(out.back());
   }
   return out;
 }

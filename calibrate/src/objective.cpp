@@ -2,6 +2,9 @@
 #include "demcal/cal/objective.hpp"
 
 #include <cmath>
+#include <exception>
+#include <mutex>
+#include <optional>
 
 namespace demcal::cal {
 
@@ -75,60 +78,92 @@ std::vector<Evaluation> Objective::run_batch(const std::vector<Point>& points, l
     }
   }
   if (!todo.empty()) {
-    std::vector<ModelInput> inputs;
-    for (std::size_t k : todo) inputs.push_back(model_input(clipped[k], seed));
+    // Indices are reserved in input order, so they do not depend on which point finishes first.
+    const long first_index = next_index_;
+    next_index_ += static_cast<long>(todo.size());
     const auto t0 = std::chrono::steady_clock::now();
+    const auto make = [&](std::size_t m, MacroResult macro, double wall_seconds) {
+      Evaluation e;
+      e.index = first_index + static_cast<long>(m);
+      e.x = clipped[todo[m]];
+      e.fidelity = options_.fidelity;
+      e.seed = seed;
+      e.stage = stage;
+      e.counted = count;
+      e.macro = std::move(macro);
+      e.residuals = compute_residuals(target_, weights_, e.macro, options_.penalty);
+      e.ok = e.macro.ok;
+      e.failure = e.macro.failure;
+      e.objective = 0;
+      for (double r : e.residuals) e.objective += r * r;
+      e.wall_seconds = e.macro.wall_seconds > 0 ? e.macro.wall_seconds : wall_seconds;
+      for (auto& t : e.macro.tests) {
+        t.eps_1.clear();
+        t.q.clear();
+        t.eps_v.clear();
+      }
+      return e;
+    };
+    // Each point goes to the log as soon as the model has finished it (no lost work if the
+    // process is killed during a long batch); the model calls back from its threads.
+    std::vector<std::optional<Evaluation>> done(todo.size());
+    std::mutex done_mutex;
+    std::exception_ptr log_error;
+    std::vector<ModelInput> inputs;
+    for (std::size_t m = 0; m < todo.size(); ++m) {
+      inputs.push_back(model_input(clipped[todo[m]], seed));
+      inputs.back().on_done = [&, m](const MacroResult& r) {
+        const double seconds =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        Evaluation e = make(m, r, seconds);
+        std::lock_guard lock(done_mutex);
+        try {
+          if (log_ && !log_error) log_->append({e});
+        } catch (...) {
+          log_error = std::current_exception();  // rethrown below, not from a model thread
+        }
+        done[m] = std::move(e);
+      };
+    }
     std::vector<MacroResult> results;
     std::string model_error;
     try {
       results = model_(inputs);
     } catch (const std::exception& e) {
       // A model that throws (a DemError the model did not catch, a bad override) fails the
-      // points of this batch: they are logged and penalised, and the calibration goes on.
+      // points of this batch it had not finished: they are logged and penalised, and the
+      // calibration goes on.
       results.clear();
       model_error = std::string("the model failed: ") + e.what();
     }
+    if (log_error) std::rethrow_exception(log_error);
     const double batch_seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    std::vector<Evaluation> fresh;
+    std::vector<Evaluation> fresh;  // finished without a callback: logged together
     for (std::size_t m = 0; m < todo.size(); ++m) {
-      Evaluation e;
-      e.index = next_index_++;
-      e.x = clipped[todo[m]];
-      e.fidelity = options_.fidelity;
-      e.seed = seed;
-      e.stage = stage;
-      e.counted = count;
-      if (m < results.size()) {
-        e.macro = std::move(results[m]);
-      } else {
-        e.macro.failure =
-            model_error.empty() ? "the model returned no result for this point" : model_error;
-        e.macro.tests.resize(inputs[m].tests.size());
-        for (std::size_t j = 0; j < inputs[m].tests.size(); ++j) {
-          e.macro.tests[j].sigma_3 = inputs[m].tests[j].sigma_3;
-          e.macro.tests[j].failure = e.macro.failure;
+      if (!done[m]) {
+        MacroResult macro;
+        if (m < results.size()) {
+          macro = std::move(results[m]);
+        } else {
+          macro.failure =
+              model_error.empty() ? "the model returned no result for this point" : model_error;
+          macro.tests.resize(inputs[m].tests.size());
+          for (std::size_t j = 0; j < inputs[m].tests.size(); ++j) {
+            macro.tests[j].sigma_3 = inputs[m].tests[j].sigma_3;
+            macro.tests[j].failure = macro.failure;
+          }
         }
+        done[m] = make(m, std::move(macro), batch_seconds / double(todo.size()));
+        fresh.push_back(*done[m]);
       }
-      e.residuals = compute_residuals(target_, weights_, e.macro, options_.penalty);
-      e.ok = e.macro.ok;
-      e.failure = e.macro.failure;
-      e.objective = 0;
-      for (double r : e.residuals) e.objective += r * r;
-      e.wall_seconds =
-          e.macro.wall_seconds > 0 ? e.macro.wall_seconds : batch_seconds / double(todo.size());
-      for (auto& t : e.macro.tests) {
-        t.eps_1.clear();
-        t.q.clear();
-        t.eps_v.clear();
-      }
+      const Evaluation& e = *done[m];
       ++model_evaluations_;
       dem_runs_ += e.macro.dem_runs;
-      consider_best(e);
+      consider_best(e);  // in input order, whatever the completion order
       cache_[keys[todo[m]]] = e;
-      fresh.push_back(e);
     }
-    if (log_) log_->append(fresh);
+    if (log_ && !fresh.empty()) log_->append(fresh);
   }
   for (std::size_t k = 0; k < points.size(); ++k) {
     out[k] = cache_.at(keys[k]);

@@ -18,6 +18,7 @@
 #include "demcal/io/atomic_file.hpp"
 #include "demcal/io/csv.hpp"
 #include "demcal/io/diagnostics.hpp"
+#include "demcal/io/exit_code.hpp"
 #include "demcal/io/provenance.hpp"
 #include "demcal/io/report_runner.hpp"
 
@@ -336,6 +337,6 @@ int main(int argc, char** argv) {
     return 2;
   } catch (const std::exception& e) {
     std::cerr << "sensitivity: " << e.what() << std::endl;
-    return 1;
+    return io::exit_code_for(e);  // docs/exit_codes.md: an unwritable --out is 3
   }
 }

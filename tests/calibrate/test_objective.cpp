@@ -148,6 +148,45 @@ TEST(Objective, ThrownDemErrorIsLoggedAsFailedWithItsReason) {
   EXPECT_EQ(logged.front().macro.tests[0].failure, bad.failure);
 }
 
+// Each point of a batch is on disk as soon as the model has finished it, before the batch
+// returns: what a SIGKILL in the middle of a long DEM batch would leave. Reference: the log
+// read back from the file inside the model, after its second of five points.
+TEST(Objective, EachPointOfABatchIsLoggedAsItFinishes) {
+  auto fake = std::make_shared<FakeModel>(FakeModelOptions{.noise = 0.0, .failure = {}});
+  const std::string dir = temp_dir("per_point");
+  std::size_t on_disk_after_two = 0;
+  std::shared_ptr<EvaluationLog> log;
+  LogHeader h;
+  BatchModel model = [&](const std::vector<ModelInput>& inputs) {
+    std::vector<MacroResult> out;
+    for (std::size_t m = 0; m < inputs.size(); ++m) {
+      out.push_back(fake->evaluate(inputs[m]));
+      inputs[m].on_done(out.back());
+      if (m == 1) on_disk_after_two = read_evaluation_log(dir + "/log.h5", h).size();
+    }
+    return out;
+  };
+  Objective obj(test::twin_space(), test::twin_target(), {}, model, options(100));
+  h = header(obj);
+  log = std::make_shared<EvaluationLog>(dir + "/log.h5", h);
+  obj.set_log(log);
+  const Point x = test::truth();
+  std::vector<Point> batch;
+  for (int k = 0; k < 5; ++k) {
+    Point p = x;
+    p[0] += 0.01 * k;
+    batch.push_back(p);
+  }
+  const auto evals = obj.evaluate_batch(batch, "ceres");
+  EXPECT_EQ(on_disk_after_two, 2u);
+  const auto logged = read_evaluation_log(dir + "/log.h5", h);
+  ASSERT_EQ(logged.size(), 5u);
+  for (std::size_t k = 0; k < 5; ++k) {
+    EXPECT_EQ(evals[k].index, static_cast<long>(k));  // indices in asking order
+    EXPECT_EQ(logged[k].objective, evals[k].objective);
+  }
+}
+
 TEST(Objective, BoundsAreNeverLeft) {
   for (const char* method : {"ceres", "bobyqa", "sbplx", "crs2", "direct_l"}) {
     const ParameterSpace space = test::twin_space();

@@ -2,8 +2,9 @@
 // run of the same calibration, for the kill-and-resume test (kill_resume.sh).
 //   calibration_log_check REFERENCE_LOG LOG [--partial]
 // Checks that LOG opens and reads whole (no corrupt file), that no evaluation key appears twice,
-// that the indices are 0..n-1 once each, and that every evaluation of LOG is bitwise the
-// evaluation of REFERENCE_LOG with the same key (parameters, residuals, objective, outcome).
+// that no index appears twice (a point lost in a killed batch is redone under a later index),
+// and that every evaluation of LOG is bitwise the evaluation of REFERENCE_LOG with the same key
+// (parameters, residuals, objective, outcome, whether it counted against the budget).
 // Without --partial the two logs must also hold the same set of keys. Exit 0 when all hold,
 // 1 with one line per violation otherwise.
 #include <cstdio>
@@ -100,11 +101,6 @@ int main(int argc, char** argv) {
           e.index, e.objective, r.objective);
       ++bad;
     }
-  }
-  if (!indices.empty() &&
-      (*indices.begin() != 0 || *indices.rbegin() != long(indices.size()) - 1)) {
-    std::printf("indices are not 0..%zu\n", indices.size() - 1);
-    ++bad;
   }
   if (!partial && keys.size() != by_key.size()) {
     std::printf("%zu distinct evaluations, the uninterrupted run has %zu\n", keys.size(),

@@ -11,7 +11,7 @@
 namespace demcal::cal {
 
 struct Evaluation {
-  long index = 0;  // order of completion in the log (0-based)
+  long index = 0;  // 0-based, reserved in the order the points were asked for
   Point x;         // physical, clipped to the bounds
   std::string fidelity;
   long seed = 1;

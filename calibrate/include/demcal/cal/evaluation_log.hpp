@@ -1,5 +1,6 @@
-// The HDF5 log of a calibration: every evaluation, rewritten whole (temp file + rename) after
-// each batch so a kill leaves the previous complete log, and read back to resume.
+// The HDF5 log of a calibration: every evaluation, rewritten whole (temp file + rename) as
+// each one finishes, so a kill leaves the previous complete log, and read back to resume.
+// Rows are in the order the evaluations finished; `index` is the order the optimizer asked.
 #pragma once
 
 #include <string>

@@ -23,6 +23,8 @@ struct TestRequest {
   double peak_estimate = 0;      // Pa, for the cycle levels; 0 lets the protocol estimate
 };
 
+struct MacroResult;
+
 // One parameter set to evaluate: the free parameters by scene path, as SI values and as the
 // scene text that carries the exact double, plus fidelity and seed.
 struct ModelInput {
@@ -31,6 +33,10 @@ struct ModelInput {
   std::string fidelity;
   long seed = 1;
   std::vector<TestRequest> tests;
+  // Optional: the model calls it with this input's final result as soon as it has it, before
+  // the batch returns (from any of its threads; the callee serialises). The objective logs
+  // each point there, so a killed batch keeps its finished points.
+  std::function<void(const MacroResult&)> on_done;
 };
 
 struct TestOutcome {
