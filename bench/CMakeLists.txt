@@ -24,6 +24,8 @@ if(DEMCAL_BUILD_TESTS)
     COMMAND stability_map --check ${CMAKE_CURRENT_SOURCE_DIR}/../reports/stability/stability_map.csv)
   set_tests_properties(stability_map_slice PROPERTIES LABELS unit TIMEOUT 120
     ENVIRONMENT OMP_NUM_THREADS=1)
+endif()
+
 # log_bench: the cost of the calibration log's per-evaluation atomic rewrite (issue 9).
 if(TARGET demcal_calibrate)
   add_executable(log_bench log_bench.cpp)
