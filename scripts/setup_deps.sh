@@ -3,9 +3,12 @@
 # Works as root, uses sudo otherwise. The python packages and chromium are for the reports
 # (scripts/demcal_plots, run with /usr/bin/python3) and their headless-browser test.
 set -euo pipefail
+# clang, libclang-rt-14-dev (libFuzzer, ASan/UBSan runtimes) and libomp-dev (OpenMP for clang)
+# build the fuzz target (fuzz/, the `fuzz` preset) that .ci/run runs briefly.
 pkgs=(build-essential cmake git pkg-config libeigen3-dev libceres-dev libnlopt-cxx-dev libhdf5-dev
       libyaml-cpp-dev libgtest-dev libgmock-dev libbenchmark-dev
-      python3 python3-matplotlib python3-h5py python3-yaml chromium)
+      python3 python3-matplotlib python3-h5py python3-yaml chromium clang libclang-rt-14-dev
+      libomp-dev)
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
