@@ -57,7 +57,13 @@ def save(fig, stem):
     for ext in ("png", "svg"):
         out = f"{stem}.{ext}"
         tmp = f"{stem}.tmp.{ext}"
-        fig.savefig(tmp, dpi=110 if ext == "png" else None, format=ext)
+        # No date and fixed element ids in the SVG, so that regenerating a report from the same
+        # data gives the same files (committed reports stay diff-free).
+        import matplotlib
+
+        matplotlib.rcParams["svg.hashsalt"] = "demcal"
+        fig.savefig(tmp, dpi=110 if ext == "png" else None, format=ext,
+                    metadata={"Date": None} if ext == "svg" else None)
         os.replace(tmp, out)
         names.append(os.path.basename(out))
     return names

@@ -250,7 +250,7 @@ def _parameter_axes(cal):
         scale, unit = (1e-6, "MPa") if kind == "pressure" else (1.0, "")
         params.append({"name": p["name"], "scale": scale, "unit": unit, "best": p["value"],
                        "std_error": p.get("std_error"), "log": cfg.get("scale") == "log",
-                       "identifiable": p.get("identifiable")})
+                       "identifiable": p.get("identifiable"), "at_bound": p.get("at_bound")})
     return params
 
 
@@ -278,7 +278,8 @@ def calibration_page(run_dir, out_dir, target=None):
     page.table(["parameter", "value", "std. error", "identifiable"],
                [[p["name"] + (f" ({p['unit']})" if p["unit"] else ""),
                  fmt(p["best"], ".4g", p["scale"]), fmt(p["std_error"], ".3g", p["scale"]),
-                 "yes" if p["identifiable"] else "no"] for p in params])
+                 ("yes" if p["identifiable"] else "no")
+                 + (" (at its bound)" if p["at_bound"] else "")] for p in params])
     env = s.get("envelope", {})
     page.heading("Macro result beside the target", 2)
     page.table(["", "fitted", "target"],
