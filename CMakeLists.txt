@@ -1,5 +1,6 @@
 # demcal: DEM triaxial calibration toolkit. Targets: demcal_core_dem <- demcal_io <-
-# demcal_experiments <- demcal_calibrate; the link graph enforces that direction.
+# demcal_experiments <- demcal_calibrate; the link graph enforces that direction. The
+# executor demcal_ensemble depends on none of them; experiments and calibrate use it.
 cmake_minimum_required(VERSION 3.25)
 project(demcal VERSION 0.1.0 LANGUAGES C CXX)
 
@@ -25,6 +26,15 @@ find_package(yaml-cpp REQUIRED)
 find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(Ceres REQUIRED)
 find_package(NLopt REQUIRED)
+# MPI (OpenMPI: Debian libopenmpi-dev) spreads ensembles over ranks; without it the ensembles
+# run on threads and everything else is the same.
+find_package(MPI COMPONENTS C QUIET)
+option(DEMCAL_MPI "Build the MPI backend of the ensemble executor (default: on when MPI is found)"
+       ${MPI_C_FOUND})
+if(DEMCAL_MPI AND NOT MPI_C_FOUND)
+  message(FATAL_ERROR "DEMCAL_MPI is ON but no MPI was found (Debian: libopenmpi-dev)")
+endif()
+message(STATUS "demcal: MPI backend ${DEMCAL_MPI}")
 
 add_library(demcal_warnings INTERFACE)
 target_compile_options(demcal_warnings INTERFACE -Wall -Wextra -Wno-unknown-pragmas)
@@ -45,6 +55,7 @@ endif()
 
 add_subdirectory(core_dem)
 add_subdirectory(io)
+add_subdirectory(ensemble)
 add_subdirectory(experiments)
 if(DEMCAL_BUILD_CALIBRATE)
   add_subdirectory(calibrate)

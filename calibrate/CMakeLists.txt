@@ -9,6 +9,7 @@ add_library(demcal_calibrate
   src/fake_model.cpp
   src/jacobian.cpp
   src/macro_model.cpp
+  src/model_codec.cpp
   src/nlopt_stage.cpp
   src/objective.cpp
   src/parameter_space.cpp
@@ -20,7 +21,7 @@ target_include_directories(demcal_calibrate PUBLIC include)
 # GCC 12 reports -Wmaybe-uninitialized inside its own AVX-512 intrinsics (avx512fintrin.h)
 # when Eigen's eigen-solver is compiled with -march=native: a known false positive, not ours.
 set_source_files_properties(src/calibration.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
-target_link_libraries(demcal_calibrate PUBLIC demcal_experiments Ceres::ceres NLopt::nlopt
+target_link_libraries(demcal_calibrate PUBLIC demcal_experiments demcal_ensemble Ceres::ceres NLopt::nlopt
                       PRIVATE Eigen3::Eigen demcal_warnings)
 target_compile_definitions(demcal_calibrate PRIVATE
                            DEMCAL_CAL_CONFIG_DIR="${CMAKE_SOURCE_DIR}/configs")

@@ -9,6 +9,7 @@ add_library(demcal_experiments
   src/scene.cpp
   src/specimen.cpp
   src/triaxial.cpp
+  src/triaxial_jobs.cpp
   src/triaxial_output.cpp
   src/analysis/analyze.cpp
   src/analysis/elastic_moduli.cpp
@@ -22,7 +23,7 @@ add_library(demcal_experiments
   src/analysis/triaxial_series_io.cpp
 )
 target_include_directories(demcal_experiments PUBLIC include)
-target_link_libraries(demcal_experiments PUBLIC demcal_core_dem demcal_io PRIVATE demcal_warnings)
+target_link_libraries(demcal_experiments PUBLIC demcal_core_dem demcal_io demcal_ensemble PRIVATE demcal_warnings)
 target_compile_definitions(demcal_experiments PRIVATE DEMCAL_SOURCE_CONFIG_DIR="${CMAKE_SOURCE_DIR}/configs")
 
 add_executable(triaxial apps/triaxial.cpp)

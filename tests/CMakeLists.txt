@@ -11,8 +11,16 @@ function(demcal_add_test)
   gtest_discover_tests(${T_NAME} PROPERTIES LABELS "${T_LABELS}" DISCOVERY_TIMEOUT 60)
 endfunction()
 
+# The MPI tests run 2 ranks on whatever cores there are (--oversubscribe), also as root in
+# CI containers (OpenMPI refuses root unless these two variables say it is meant).
+if(DEMCAL_MPI)
+  set(DEMCAL_MPIRUN ${MPIEXEC_EXECUTABLE} --oversubscribe ${MPIEXEC_NUMPROC_FLAG} 2)
+  set(DEMCAL_MPIRUN_ENV "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMP_NUM_THREADS=1")
+endif()
+
 add_subdirectory(core_dem)
 add_subdirectory(io)
+add_subdirectory(ensemble)
 add_subdirectory(experiments)
 if(DEMCAL_BUILD_CALIBRATE)
   add_subdirectory(calibrate)

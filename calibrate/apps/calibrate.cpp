@@ -3,6 +3,8 @@
 // to <out>/log.h5 (resuming from it), and writes summary.yaml and report.md; then, unless
 // --no-report, reruns the fitted point with cycles into <out>/best and writes the plotted
 // report <out>/report/index.html (io/report_runner; a missing matplotlib only warns).
+// Under mpirun the runs of each batch are spread over the ranks; rank 0 alone runs the
+// optimizer and writes.
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -16,6 +18,7 @@
 #include "demcal/cal/fake_model.hpp"
 #include "demcal/cal/report.hpp"
 #include "demcal/cal/target.hpp"
+#include "demcal/ens/executor.hpp"
 #include "demcal/io/atomic_file.hpp"
 #include "demcal/io/diagnostics.hpp"
 #include "demcal/io/provenance.hpp"
@@ -34,7 +37,7 @@ const char* kUsage =
     "usage: calibrate --target NAME [--config FILE] [--fidelity ci|fast|standard|high|full]\n"
     "                 [--seed N] [--out DIR] [--budget N] [--wall-time SECONDS]\n"
     "                 [--optimizer ceres|bobyqa|sbplx|crs2|direct_l] [--model dem|fake]\n"
-    "                 [--quiet] [--check] [--no-report]\n"
+    "                 [--threads N] [--quiet] [--check] [--no-report]\n"
     "  --check: exit 3 unless fitted phi is within 1.0 deg and c within 0.02 MPa of the\n"
     "  target's envelope (the CI calibration check).\n"
     "  --config defaults to configs/calibrations/<target>.yaml; --out to "
@@ -42,6 +45,8 @@ const char* kUsage =
     "  Rerun the same command with the same --out to resume: finished evaluations are reused.\n"
     "  --no-report: skip the rerun of the fitted point with cycles (<out>/best) and the plotted\n"
     "  report (<out>/report/index.html, report.md); `report <out>` makes it later.\n";
+    "  --threads: threads per process (per MPI rank); default OMP_NUM_THREADS, else the CPUs\n"
+    "  the process may use. Under `mpirun -np K` the DEM runs are spread over K ranks.\n";
 
 std::string join_names(const std::vector<std::string>& v) {
   std::string s;
@@ -75,7 +80,7 @@ std::string point_text(const cal::ParameterSpace& space, const cal::Point& x) {
   return s;
 }
 
-int run(int argc, char** argv) {
+int run(int argc, char** argv, ens::Executor& executor) {
   std::cout << io::version_line("calibrate") << std::endl;
   std::map<std::string, std::string> args;
   bool quiet = false;
@@ -101,7 +106,8 @@ int run(int argc, char** argv) {
     }
     static const std::vector<std::string> flags{"--target",    "--config", "--fidelity",
                                                 "--seed",      "--out",    "--budget",
-                                                "--optimizer", "--model",  "--wall-time"};
+                                                "--optimizer", "--model",  "--wall-time",
+                                                "--threads"};
     if (std::find(flags.begin(), flags.end(), a) == flags.end())
       throw UsageError("unknown option \"" + a + "\" (allowed: " + join_names(flags) +
                        ", --quiet, --check, --no-report, --help)");
@@ -143,10 +149,9 @@ int run(int argc, char** argv) {
 
   cal::BatchModel model;
   if (config.model == "fake") {
-    model = cal::as_batch_model(std::make_shared<cal::FakeModel>(
-        cal::FakeModelOptions{.noise = config.fake_noise, .failure = {}}));
+    model = cal::make_fake_model({.noise = config.fake_noise, .failure = {}}, executor);
   } else {
-    model = cal::make_dem_model({.scene_file = config.scene_file});
+    model = cal::make_dem_model({.scene_file = config.scene_file}, executor);
   }
 
   cal::ObjectiveOptions oo;
@@ -196,7 +201,12 @@ int run(int argc, char** argv) {
             << " model, fidelity " << config.fidelity << ", " << config.space.size()
             << " free parameters, budget " << config.max_evaluations << " evaluations) -> " << out
             << std::endl;
+  std::cout << "executor: " << ens::backend_name(executor.backend()) << ", " << executor.ranks()
+            << " rank(s) x " << executor.threads() << " thread(s)" << std::endl;
   const cal::CalibrationResult result = cal::run_calibration(objective, config);
+  if (!quiet)
+    for (const ens::RankWork& w : executor.work())
+      std::printf("rank %d: %ld runs, %.1f s in runs\n", w.rank, w.jobs, w.job_seconds);
   cal::write_calibration_outputs(out, result, objective, config, header.version_line, command_line);
   if (!result.ok) {
     std::cerr << "calibrate: no evaluation succeeded; see " << out << "/report.md" << std::endl;
@@ -242,11 +252,29 @@ int run(int argc, char** argv) {
   return 0;
 }
 
+// Threads per process from --threads, read before anything else so that MPI workers, which
+// parse nothing more, use the same count as the root.
+int threads_flag(int argc, char** argv) {
+  for (int i = 1; i + 1 < argc; ++i)
+    if (std::string(argv[i]) == "--threads")
+      return static_cast<int>(to_long("--threads", argv[i + 1], 1));
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   try {
-    return run(argc, argv);
+    // Workers of an MPI run only serve the root's batches: the root parses, validates, runs
+    // the optimizer and writes every file (and releases the workers however it ends).
+    auto executor = ens::make_executor({.threads = threads_flag(argc, argv)});
+    cal::add_dem_jobs(*executor);
+    cal::add_fake_jobs(*executor);
+    if (!executor->is_root()) {
+      executor->serve();
+      return 0;
+    }
+    return run(argc, argv, *executor);
   } catch (const UsageError& e) {
     std::cerr << "calibrate: " << e.what() << "\n" << kUsage;
     return 2;

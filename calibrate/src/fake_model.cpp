@@ -4,6 +4,9 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <stdexcept>
+
+#include "demcal/cal/model_codec.hpp"
 
 namespace demcal::cal {
 namespace {
@@ -100,6 +103,37 @@ std::vector<MacroResult> FakeModel::operator()(const std::vector<ModelInput>& in
 
 BatchModel as_batch_model(std::shared_ptr<FakeModel> model) {
   return [model](const std::vector<ModelInput>& inputs) { return (*model)(inputs); };
+}
+
+void add_fake_jobs(ens::Executor& executor) {
+  if (executor.has_kind(kFakeJob)) return;
+  executor.add_kind(kFakeJob, [](const ens::Bytes& bytes, int) {
+    ens::ByteReader r(bytes);
+    const double noise = r.get<double>();
+    ModelInput in;
+    get(r, in);
+    return encode(FakeModel(FakeModelOptions{.noise = noise, .failure = {}}).evaluate(in));
+  });
+}
+
+BatchModel make_fake_model(const FakeModelOptions& options, ens::Executor& executor) {
+  if (options.failure)
+    throw std::invalid_argument("make_fake_model: a failure function cannot be sent to ranks");
+  add_fake_jobs(executor);
+  const double noise = options.noise;
+  return [noise, &executor](const std::vector<ModelInput>& inputs) {
+    std::vector<ens::Bytes> jobs;
+    for (const auto& in : inputs) {
+      ens::ByteWriter w;
+      w.put(noise);
+      put(w, in);
+      jobs.push_back(w.take());
+    }
+    std::vector<MacroResult> out;
+    for (const auto& bytes : executor.run(kFakeJob, jobs))
+      out.push_back(decode<MacroResult>(bytes));
+    return out;
+  };
 }
 
 }  // namespace demcal::cal

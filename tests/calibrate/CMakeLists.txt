@@ -24,3 +24,26 @@ add_test(NAME calibration_twin_dem
                  -DSOURCE=${CMAKE_SOURCE_DIR} -DWORK=${CMAKE_BINARY_DIR}/runs/twin_dem
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/twin_dem.cmake)
 set_tests_properties(calibration_twin_dem PROPERTIES LABELS calibration TIMEOUT 900)
+
+# compare_logs: two calibration logs equal bit for bit but for wall-clock columns.
+add_executable(compare_logs cli/compare_logs.cpp)
+target_link_libraries(compare_logs PRIVATE demcal_io demcal_warnings)
+
+# MPI (issue 10): the same calibration serially and under `mpirun -np 2` gives the same log
+# and summary. The fake model runs a whole multi-stage calibration in milliseconds (many
+# batches through the ranks); mpi_mini.yaml runs about 10 ci DEM tests on two specimens.
+if(DEMCAL_MPI)
+  string(REPLACE ";" "|" mpirun_bar "${DEMCAL_MPIRUN}")
+  foreach(case "fake;--target|weng2013_groupB|--model|fake"
+               "dem;--config|${CMAKE_CURRENT_SOURCE_DIR}/cli/mpi_mini.yaml|--target|${CMAKE_CURRENT_SOURCE_DIR}/cli/mpi_mini_target.yaml")
+    list(GET case 0 name)
+    list(GET case 1 args)
+    add_test(NAME calibration_mpi_np2_${name}
+             COMMAND ${CMAKE_COMMAND} -DCALIBRATE=$<TARGET_FILE:calibrate>
+                     -DCOMPARE=$<TARGET_FILE:compare_logs> "-DMPIRUN=${mpirun_bar}"
+                     -DWORK=${CMAKE_BINARY_DIR}/runs/mpi_${name} "-DARGS=${args}"
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/mpi_compare.cmake)
+    set_tests_properties(calibration_mpi_np2_${name} PROPERTIES LABELS mpi TIMEOUT 300
+                         ENVIRONMENT "${DEMCAL_MPIRUN_ENV}")
+  endforeach()
+endif()

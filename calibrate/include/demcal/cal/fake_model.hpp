@@ -9,6 +9,7 @@
 #include <memory>
 
 #include "demcal/cal/macro_model.hpp"
+#include "demcal/ens/executor.hpp"
 
 namespace demcal::cal {
 
@@ -45,5 +46,13 @@ class FakeModel {
 
 // A BatchModel that forwards to a shared FakeModel (so a test can read its counters).
 BatchModel as_batch_model(std::shared_ptr<FakeModel> model);
+
+// The fake model as executor jobs, one per parameter set ("fake.evaluate"), as the DEM model
+// runs its tests (dem_model.hpp): `calibrate --model fake` under mpirun checks the MPI path
+// in milliseconds. Only the noise travels with a job: `options.failure` must be empty
+// (std::invalid_argument otherwise). Every MPI process calls add_fake_jobs before serving.
+void add_fake_jobs(ens::Executor& executor);
+inline constexpr const char* kFakeJob = "fake.evaluate";
+BatchModel make_fake_model(const FakeModelOptions& options, ens::Executor& executor);
 
 }  // namespace demcal::cal
