@@ -42,3 +42,6 @@ add_test(NAME sensitivity_cli
 set_tests_properties(sensitivity_cli PROPERTIES LABELS unit TIMEOUT 300)
 # The sensitivity study without DEM: executor, log records, influence rule, Morris effects.
 demcal_add_test(NAME test_sensitivity SOURCES test_sensitivity.cpp LIBS demcal_experiments)
+
+# Triaxial tests as executor jobs (issue 10): bitwise the direct run. Two ci runs (~5 s).
+demcal_add_test(NAME test_triaxial_jobs SOURCES test_triaxial_jobs.cpp LIBS demcal_experiments)
