@@ -1,10 +1,17 @@
-# Benchmark programs: dem_bench (the engine on the peers' scene) and its smoke test.
+# Benchmark programs: dem_bench (the engine on the peers' scene) and its smoke test;
+# ensemble_bench (the executor on a mini-ensemble of triaxial tests).
 # bench/peers/run_peers.sh drives dem_bench side by side with LAMMPS and LIGGGHTS.
 add_executable(dem_bench dem_bench.cpp bench_scene.cpp)
 target_link_libraries(dem_bench PRIVATE demcal_core_dem demcal_io demcal_warnings)
 target_compile_features(dem_bench PRIVATE cxx_std_20)
 target_compile_definitions(dem_bench PRIVATE
   DEMCAL_BENCH_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+
+# ensemble_bench: a mini-ensemble of ci triaxial tests through the executor (serial, threads,
+# or under mpirun); prints wall time, work per rank and a checksum of the results.
+add_executable(ensemble_bench ensemble_bench.cpp)
+target_link_libraries(ensemble_bench PRIVATE demcal_experiments demcal_warnings)
+target_compile_definitions(ensemble_bench PRIVATE DEMCAL_BENCH_CONFIG_DIR="${CMAKE_SOURCE_DIR}/configs")
 
 # The root enables testing after this directory is added; enable it here so the smoke test
 # is registered (ctest -L bench). It checks only that a --quick run exits 0.

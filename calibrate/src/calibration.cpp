@@ -87,9 +87,12 @@ CalibrationResult run_calibration(Objective& objective, const CalibrationConfig&
   result.spread.seeds.push_back(seed);
   result.spread.phi.push_back(result.best.macro.phi);
   result.spread.c.push_back(result.best.macro.c);
-  for (std::size_t k = 1; k < config.seeds.size(); ++k) {
-    const Evaluation e = objective.evaluate_at_seed(result.best.x, config.seeds[k], "seed_spread");
-    result.spread.seeds.push_back(config.seeds[k]);
+  // The other seeds as one batch, so that their runs share the executor's ranks and threads.
+  const std::vector<long> others(config.seeds.begin() + 1, config.seeds.end());
+  const auto spread = objective.evaluate_at_seeds(result.best.x, others, "seed_spread");
+  for (std::size_t k = 0; k < others.size(); ++k) {
+    const Evaluation& e = spread[k];
+    result.spread.seeds.push_back(others[k]);
     result.spread.phi.push_back(e.ok ? e.macro.phi : kNaN);
     result.spread.c.push_back(e.ok ? e.macro.c : kNaN);
   }

@@ -56,7 +56,8 @@ void Objective::prefill(const std::vector<Evaluation>& evaluations) {
   points_asked_ = static_cast<long>(cache_.size());
 }
 
-std::vector<Evaluation> Objective::run_batch(const std::vector<Point>& points, long seed,
+std::vector<Evaluation> Objective::run_batch(const std::vector<Point>& points,
+                                             const std::vector<long>& seeds,
                                              const std::string& stage, bool count) {
   std::vector<Evaluation> out(points.size());
   std::vector<Point> clipped(points.size());
@@ -65,7 +66,7 @@ std::vector<Evaluation> Objective::run_batch(const std::vector<Point>& points, l
   std::vector<std::string> keys(points.size());
   for (std::size_t k = 0; k < points.size(); ++k) {
     clipped[k] = space_.clip(points[k]);
-    keys[k] = evaluation_key(clipped[k], options_.fidelity, seed);
+    keys[k] = evaluation_key(clipped[k], options_.fidelity, seeds[k]);
     if (!cache_.count(keys[k]) && !pending.count(keys[k])) {
       pending[keys[k]] = k;
       todo.push_back(k);
@@ -73,7 +74,7 @@ std::vector<Evaluation> Objective::run_batch(const std::vector<Point>& points, l
   }
   if (!todo.empty()) {
     std::vector<ModelInput> inputs;
-    for (std::size_t k : todo) inputs.push_back(model_input(clipped[k], seed));
+    for (std::size_t k : todo) inputs.push_back(model_input(clipped[k], seeds[k]));
     const auto t0 = std::chrono::steady_clock::now();
     std::vector<MacroResult> results = model_(inputs);
     const double batch_seconds =
@@ -84,7 +85,7 @@ std::vector<Evaluation> Objective::run_batch(const std::vector<Point>& points, l
       e.index = next_index_++;
       e.x = clipped[todo[m]];
       e.fidelity = options_.fidelity;
-      e.seed = seed;
+      e.seed = seeds[todo[m]];
       e.stage = stage;
       if (m < results.size()) {
         e.macro = std::move(results[m]);
@@ -122,20 +123,26 @@ std::vector<Evaluation> Objective::run_batch(const std::vector<Point>& points, l
 
 std::vector<Evaluation> Objective::evaluate_batch(const std::vector<Point>& points,
                                                   const std::string& stage) {
-  return run_batch(points, options_.seed, stage, true);
+  return run_batch(points, std::vector<long>(points.size(), options_.seed), stage, true);
 }
 
 std::vector<Evaluation> Objective::evaluate_batch_uncounted(const std::vector<Point>& points,
                                                             const std::string& stage) {
-  return run_batch(points, options_.seed, stage, false);
+  return run_batch(points, std::vector<long>(points.size(), options_.seed), stage, false);
 }
 
 Evaluation Objective::evaluate(const Point& point, const std::string& stage) {
-  return run_batch({point}, options_.seed, stage, true).front();
+  return run_batch({point}, {options_.seed}, stage, true).front();
 }
 
 Evaluation Objective::evaluate_at_seed(const Point& point, long seed, const std::string& stage) {
-  return run_batch({point}, seed, stage, false).front();
+  return run_batch({point}, {seed}, stage, false).front();
+}
+
+std::vector<Evaluation> Objective::evaluate_at_seeds(const Point& point,
+                                                     const std::vector<long>& seeds,
+                                                     const std::string& stage) {
+  return run_batch(std::vector<Point>(seeds.size(), point), seeds, stage, false);
 }
 
 }  // namespace demcal::cal

@@ -78,6 +78,31 @@ TEST(Objective, JacobianPointsRunAsOneBatch) {
   EXPECT_EQ(fake->calls(), 9);  // centre + 2 per parameter
 }
 
+// The seed spread's points go to the model as one batch (so the executor spreads them) and
+// give what one-at-a-time evaluation gives (the reference: evaluate_at_seed on a fresh
+// objective), in seed order.
+TEST(Objective, SeedsRunAsOneBatchLikeOneAtATime) {
+  const FakeModelOptions fo{.noise = 0.01, .failure = {}};
+  auto fake = std::make_shared<FakeModel>(fo);
+  Objective obj(test::twin_space(), test::twin_target(), {}, as_batch_model(fake), options(100));
+  Objective single(test::twin_space(), test::twin_target(), {},
+                   as_batch_model(std::make_shared<FakeModel>(fo)), options(100));
+  const Point x{0.42, 2.5e8, 0.3e6, 0.21};
+  const std::vector<long> seeds{3, 9, 4};
+  const auto batch = obj.evaluate_at_seeds(x, seeds, "seed_spread");
+  EXPECT_EQ(fake->batches(), 1);
+  EXPECT_EQ(fake->calls(), 3);
+  EXPECT_EQ(obj.points_asked(), 0);  // not counted against the budget
+  ASSERT_EQ(batch.size(), seeds.size());
+  for (std::size_t k = 0; k < seeds.size(); ++k) {
+    const Evaluation one = single.evaluate_at_seed(x, seeds[k], "seed_spread");
+    EXPECT_EQ(batch[k].seed, seeds[k]);
+    EXPECT_EQ(batch[k].index, static_cast<long>(k));
+    EXPECT_EQ(batch[k].residuals, one.residuals);
+    EXPECT_EQ(batch[k].objective, one.objective);
+  }
+}
+
 TEST(Objective, FailedRunIsRecordedPenalisedAndTheOptimizerGoesOn) {
   // Friction above 0.6 is "unstable": those runs fail, the optimizer must still find the truth.
   FakeModelOptions fo;

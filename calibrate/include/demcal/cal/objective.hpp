@@ -41,6 +41,10 @@ class Objective {
   Evaluation evaluate(const Point& point, const std::string& stage);
   // The same at another seed (for the seed-to-seed spread); not counted against the budget.
   Evaluation evaluate_at_seed(const Point& point, long seed, const std::string& stage);
+  // One point at several seeds as one batch (their runs spread over the executor together);
+  // one evaluation per seed, in order; not counted against the budget.
+  std::vector<Evaluation> evaluate_at_seeds(const Point& point, const std::vector<long>& seeds,
+                                            const std::string& stage);
 
   // Fills the cache with evaluations of an earlier run (resume). Their indices continue.
   void prefill(const std::vector<Evaluation>& evaluations);
@@ -68,8 +72,10 @@ class Objective {
   const std::vector<std::string>& residual_names() const { return residual_names_; }
 
  private:
-  std::vector<Evaluation> run_batch(const std::vector<Point>& points, long seed,
-                                    const std::string& stage, bool count);
+  // seeds: one per point.
+  std::vector<Evaluation> run_batch(const std::vector<Point>& points,
+                                    const std::vector<long>& seeds, const std::string& stage,
+                                    bool count);
   ModelInput model_input(const Point& x, long seed) const;
   void consider_best(const Evaluation& e);
 
