@@ -2,7 +2,6 @@
 add_library(demcal_experiments
   src/contact_law_config.cpp
   src/gravel_clump.cpp
-  src/job_executor.cpp
   src/sensitivity/influence.cpp
   src/sensitivity/morris.cpp
   src/sensitivity/study.cpp

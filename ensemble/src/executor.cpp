@@ -1,16 +1,16 @@
-// The serial and thread backends, the local job runner they share with the MPI backend, and
-// the choice of backend (executor.hpp).
+// The serial and thread backends and the choice of backend (executor.hpp).
 #include "demcal/ens/executor.hpp"
 
 #include <sched.h>
 
 #include <algorithm>
-#include <atomic>
-#include <chrono>
 #include <cstdlib>
+#include <exception>
+#include <mutex>
 #include <stdexcept>
 #include <thread>
 
+#include "job_runner.hpp"
 #include "mpi_executor.hpp"
 
 namespace demcal::ens {
@@ -25,26 +25,63 @@ int positive_env(const char* name) {
   return end != env && v > 0 && (*end == '\0' || *end == ',') ? static_cast<int>(v) : 0;
 }
 
+// Serial and thread backends: the calling thread and threads - 1 more pull the next job
+// index under a lock; on_done runs under the same lock, so never twice at once.
 class LocalExecutor final : public Executor {
  public:
   LocalExecutor(Backend backend, int threads)
       : Executor(backend == Backend::serial ? 1 : threads), backend_(backend) {}
 
-  std::vector<Bytes> run(const std::string& name, const std::vector<Bytes>& inputs) override {
-    const JobFunction& f = kind(name);
-    std::vector<const Bytes*> jobs;
-    for (const auto& in : inputs) jobs.push_back(&in);
-    std::vector<Bytes> results;
-    std::vector<char> ok;
-    run_local(f, jobs, results, ok, work_);
-    for (std::size_t i = 0; i < ok.size(); ++i)
-      if (!ok[i])
-        throw std::runtime_error("job " + std::to_string(i) + " of \"" + name +
-                                 "\" failed: " + results[i]);
-    return results;
-  }
   Backend backend() const override { return backend_; }
   std::vector<RankWork> work() const override { return {work_}; }
+
+ protected:
+  std::vector<Bytes> run_batch(const std::string& name, const std::vector<Bytes>& inputs,
+                               const OnDone& on_done) override {
+    const JobFunction& f = kind(name);
+    const std::size_t n = inputs.size();
+    std::vector<Finished> done(n);
+    std::mutex lock;
+    std::size_t next = 0;
+    std::exception_ptr callback_error;
+    const int per_job = job_threads(threads(), n);
+    const auto loop = [&] {
+      for (;;) {
+        std::size_t i;
+        {
+          std::lock_guard g(lock);
+          if (callback_error || next >= n) return;
+          i = next++;
+        }
+        Finished d = run_job(f, i, inputs[i], per_job);
+        std::lock_guard g(lock);
+        done[i] = std::move(d);
+        ++work_.jobs;
+        work_.job_seconds += done[i].seconds;
+        if (done[i].ok && on_done && !callback_error) {
+          try {
+            on_done(i, done[i].result);
+          } catch (...) {
+            callback_error = std::current_exception();
+          }
+        }
+      }
+    };
+    std::vector<std::thread> pool;
+    const std::size_t workers = std::min<std::size_t>(n, std::max(1, threads()));
+    for (std::size_t w = 1; w < workers; ++w) pool.emplace_back(loop);
+    if (n > 0) loop();
+    for (auto& t : pool) t.join();
+    if (callback_error) std::rethrow_exception(callback_error);
+    std::vector<Bytes> results(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!done[i].ok)
+        throw std::runtime_error("job " + std::to_string(i) + " of \"" + name +
+                                 "\" failed: " + done[i].result);
+      results[i] = std::move(done[i].result);
+    }
+    return results;
+  }
 
  private:
   Backend backend_;
@@ -75,37 +112,9 @@ const JobFunction& Executor::kind(const std::string& name) const {
   return it->second;
 }
 
-void Executor::run_local(const JobFunction& f, const std::vector<const Bytes*>& inputs,
-                         std::vector<Bytes>& results, std::vector<char>& ok, RankWork& work) const {
-  const std::size_t n = inputs.size();
-  results.assign(n, Bytes());
-  ok.assign(n, 0);
-  if (n == 0) return;
-  const std::size_t workers = std::min<std::size_t>(n, std::max(1, threads_));
-  // Threads left over when there are fewer jobs than threads go to the jobs' own engines.
-  const int job_threads = std::max(1, threads_ / static_cast<int>(workers));
-  std::vector<double> seconds(n, 0.0);
-  std::atomic<std::size_t> next{0};
-  const auto loop = [&] {
-    for (std::size_t i; (i = next++) < n;) {
-      const auto t0 = std::chrono::steady_clock::now();
-      try {
-        results[i] = f(*inputs[i], job_threads);
-        ok[i] = 1;
-      } catch (const std::exception& e) {
-        results[i] = e.what();
-      } catch (...) {
-        results[i] = "unknown exception";
-      }
-      seconds[i] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    }
-  };
-  std::vector<std::thread> pool;
-  for (std::size_t w = 1; w < workers; ++w) pool.emplace_back(loop);
-  loop();
-  for (auto& t : pool) t.join();
-  work.jobs += static_cast<long>(n);
-  for (double s : seconds) work.job_seconds += s;
+int Executor::job_threads(int threads, std::size_t jobs) {
+  const std::size_t running = std::max<std::size_t>(1, std::min<std::size_t>(jobs, threads));
+  return std::max(1, threads / static_cast<int>(running));
 }
 
 int default_threads() {

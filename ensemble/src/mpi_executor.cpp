@@ -1,8 +1,13 @@
-// The MPI backend (executor.hpp). One batch is two collectives: the root broadcasts the kind
-// and every input, rank r runs inputs r, r + K, r + 2K, ... on its own threads, and the
-// results are gathered back on the root, which puts them in input order. A job's result does
-// not depend on where it ran, so the order of the gathered results is the serial order.
-// Waits poll a non-blocking collective with short sleeps: an idle rank then leaves its core
+// The MPI backend (executor.hpp). A batch starts with a broadcast of the kind and every input.
+// Then the root hands out job indices as threads free up: its own threads take the next index
+// directly, and each worker rank asks for as many as it has idle threads, sending back the
+// results of the jobs it finished in the same message. The root places every result by its
+// index, so the order in which jobs ran or finished never shows in the results.
+//
+// Per batch and worker the messages alternate: request (results + how many more it wants),
+// answer (indices; none means the batch has no more work). A worker leaves the batch after an
+// empty answer once it has nothing running; the root ends it once every worker has left and
+// its own threads are done. Waits poll with short sleeps so that an idle rank leaves its core
 // to the busy ones (the machines this runs on are often shared or oversubscribed).
 #include "mpi_executor.hpp"
 
@@ -10,23 +15,35 @@
 
 #include <chrono>
 #include <climits>
+#include <condition_variable>
+#include <deque>
+#include <exception>
+#include <mutex>
+#include <optional>
 #include <stdexcept>
 #include <thread>
 
 #include "demcal/ens/bytes.hpp"
+#include "job_runner.hpp"
 
 namespace demcal::ens {
 namespace {
 
+constexpr int kRequest = 1, kAnswer = 2;
+
 void check(int rc, const char* what) {
   if (rc != MPI_SUCCESS) throw std::runtime_error(std::string("MPI: ") + what + " failed");
+}
+
+void nap() {
+  std::this_thread::sleep_for(std::chrono::microseconds(200));
 }
 
 void wait(MPI_Request& request) {
   for (int done = 0;;) {
     check(MPI_Test(&request, &done, MPI_STATUS_IGNORE), "MPI_Test");
     if (done) return;
-    std::this_thread::sleep_for(std::chrono::microseconds(500));
+    nap();
   }
 }
 
@@ -37,44 +54,112 @@ int as_count(std::size_t n) {
 }
 
 // Broadcasts `message` from rank 0 (length first); an empty message means stop.
-void broadcast(std::string& message) {
+void broadcast(std::string& message, MPI_Comm comm) {
   std::uint64_t n = message.size();
   MPI_Request r;
-  check(MPI_Ibcast(&n, 1, MPI_UINT64_T, 0, MPI_COMM_WORLD, &r), "MPI_Ibcast");
+  check(MPI_Ibcast(&n, 1, MPI_UINT64_T, 0, comm, &r), "MPI_Ibcast");
   wait(r);
   message.resize(n);
   if (n == 0) return;
-  check(MPI_Ibcast(message.data(), as_count(n), MPI_BYTE, 0, MPI_COMM_WORLD, &r), "MPI_Ibcast");
+  check(MPI_Ibcast(message.data(), as_count(n), MPI_BYTE, 0, comm, &r), "MPI_Ibcast");
   wait(r);
 }
 
-// Gathers every rank's `part` on rank 0 (in rank order); empty elsewhere.
-std::vector<std::string> gather(const std::string& part, int rank, int size) {
-  std::uint64_t n = part.size();
-  std::vector<std::uint64_t> sizes(rank == 0 ? size : 0);
+void send(const std::string& bytes, int to, int tag, MPI_Comm comm) {
   MPI_Request r;
-  check(MPI_Igather(&n, 1, MPI_UINT64_T, sizes.data(), 1, MPI_UINT64_T, 0, MPI_COMM_WORLD, &r),
-        "MPI_Igather");
+  check(MPI_Isend(bytes.data(), as_count(bytes.size()), MPI_BYTE, to, tag, comm, &r), "MPI_Isend");
   wait(r);
-  std::vector<int> counts, displs;
-  std::string all;
-  if (rank == 0) {
-    std::size_t total = 0;
-    for (auto s : sizes) {
-      counts.push_back(as_count(s));
-      displs.push_back(as_count(total));
-      total += s;
-    }
-    all.resize(total);
-    as_count(total);
+}
+
+// Receives the next message with `tag` from `from` (or any rank); sets `from` to the sender.
+// Returns false at once when `poll` is set and none is waiting.
+bool receive(std::string& bytes, int& from, int tag, MPI_Comm comm, bool poll) {
+  MPI_Status status;
+  for (int flag = 0;;) {
+    check(MPI_Iprobe(from, tag, comm, &flag, &status), "MPI_Iprobe");
+    if (flag) break;
+    if (poll) return false;
+    nap();
   }
-  check(MPI_Igatherv(part.data(), as_count(part.size()), MPI_BYTE, all.data(), counts.data(),
-                     displs.data(), MPI_BYTE, 0, MPI_COMM_WORLD, &r),
-        "MPI_Igatherv");
-  wait(r);
-  std::vector<std::string> out;
-  for (int k = 0; rank == 0 && k < size; ++k) out.push_back(all.substr(displs[k], counts[k]));
-  return out;
+  int count = 0;
+  MPI_Get_count(&status, MPI_BYTE, &count);
+  bytes.resize(count);
+  from = status.MPI_SOURCE;
+  check(MPI_Recv(bytes.data(), count, MPI_BYTE, from, tag, comm, MPI_STATUS_IGNORE), "MPI_Recv");
+  return true;
+}
+
+// A pool of threads running the jobs they are given, collecting what finishes.
+class Pool {
+ public:
+  Pool(int threads, const JobFunction* f, const std::vector<Bytes>& inputs, int job_threads)
+      : f_(f), inputs_(inputs), job_threads_(job_threads) {
+    for (int t = 0; t < threads; ++t) threads_.emplace_back([this] { loop(); });
+  }
+  ~Pool() {
+    {
+      std::lock_guard g(mutex_);
+      closed_ = true;
+    }
+    ready_.notify_all();
+    for (auto& t : threads_) t.join();
+  }
+  void give(std::size_t job) {
+    {
+      std::lock_guard g(mutex_);
+      queue_.push_back(job);
+    }
+    ready_.notify_one();
+  }
+  std::vector<Finished> take_finished() {
+    std::lock_guard g(mutex_);
+    std::vector<Finished> out;
+    out.swap(finished_);
+    return out;
+  }
+
+ private:
+  void loop() {
+    for (;;) {
+      std::size_t job;
+      {
+        std::unique_lock lock(mutex_);
+        ready_.wait(lock, [this] { return closed_ || !queue_.empty(); });
+        if (queue_.empty()) return;
+        job = queue_.front();
+        queue_.pop_front();
+      }
+      Finished d = f_ ? run_job(*f_, job, inputs_[job], job_threads_)
+                      : Finished{job, false, "no such job kind on this rank", 0.0};
+      std::lock_guard g(mutex_);
+      finished_.push_back(std::move(d));
+    }
+  }
+  const JobFunction* f_;
+  const std::vector<Bytes>& inputs_;
+  int job_threads_;
+  std::mutex mutex_;
+  std::condition_variable ready_;
+  std::deque<std::size_t> queue_;
+  std::vector<Finished> finished_;
+  bool closed_ = false;
+  std::vector<std::thread> threads_;
+};
+
+void put(ByteWriter& w, const std::vector<Finished>& done) {
+  w.put<std::uint64_t>(done.size());
+  for (const auto& d : done) w.put<std::uint64_t>(d.job).put(d.ok).put(d.result).put(d.seconds);
+}
+
+std::vector<Finished> get_finished(ByteReader& r) {
+  std::vector<Finished> done(r.get<std::uint64_t>());
+  for (auto& d : done) {
+    d.job = r.get<std::uint64_t>();
+    r.get(d.ok);
+    r.get(d.result);
+    r.get(d.seconds);
+  }
+  return done;
 }
 
 class MpiExecutor final : public Executor {
@@ -83,8 +168,10 @@ class MpiExecutor final : public Executor {
     int provided = 0;
     // Only the thread that made the executor calls MPI; job threads never do.
     check(MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided), "MPI_Init_thread");
-    MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
-    MPI_Comm_size(MPI_COMM_WORLD, &size_);
+    // A communicator of our own: no message of ours can meet one of another library's.
+    MPI_Comm_dup(MPI_COMM_WORLD, &comm_);
+    MPI_Comm_rank(comm_, &rank_);
+    MPI_Comm_size(comm_, &size_);
     for (int k = 0; k < size_; ++k) work_.push_back({k, 0, 0.0});
   }
   ~MpiExecutor() override {
@@ -92,48 +179,8 @@ class MpiExecutor final : public Executor {
       finish();
     } catch (...) {
     }
+    MPI_Comm_free(&comm_);
     MPI_Finalize();
-  }
-
-  std::vector<Bytes> run(const std::string& name, const std::vector<Bytes>& inputs) override {
-    if (rank_ != 0) throw std::runtime_error("executor: run() on an MPI worker rank");
-    if (finished_) throw std::runtime_error("executor: run() after finish()");
-    kind(name);  // an unknown kind fails here, before any rank is involved
-    if (inputs.empty()) return {};
-    ByteWriter w;
-    w.put(name).put(inputs);
-    std::string message = w.take();
-    broadcast(message);
-    const std::vector<std::string> parts = gather(run_share(message), rank_, size_);
-
-    std::vector<Bytes> results(inputs.size());
-    // The failed job of lowest index (as the serial backend reports it), thrown once every
-    // rank's work is counted.
-    std::string failure;
-    std::size_t failed = inputs.size();
-    for (int k = 0; k < size_; ++k) {
-      ByteReader r(parts[k]);
-      std::vector<Bytes> res;
-      std::vector<char> ok;
-      RankWork batch;
-      r.get(res);
-      r.get(ok);
-      r.get(batch.jobs);
-      r.get(batch.job_seconds);
-      work_[k].jobs += batch.jobs;
-      work_[k].job_seconds += batch.job_seconds;
-      for (std::size_t m = 0; m < res.size(); ++m) {
-        const std::size_t i = static_cast<std::size_t>(k) + m * static_cast<std::size_t>(size_);
-        if (!ok[m] && i < failed) {
-          failed = i;
-          failure = "job " + std::to_string(i) + " of \"" + name + "\" failed on rank " +
-                    std::to_string(k) + ": " + res[m];
-        }
-        results.at(i) = std::move(res[m]);
-      }
-    }
-    if (!failure.empty()) throw std::runtime_error(failure);
-    return results;
   }
 
   bool is_root() const override { return rank_ == 0; }
@@ -142,9 +189,9 @@ class MpiExecutor final : public Executor {
     if (rank_ == 0) return;
     for (;;) {
       std::string message;
-      broadcast(message);
+      broadcast(message, comm_);
       if (message.empty()) return;
-      gather(run_share(message), rank_, size_);
+      serve_batch(message);
     }
   }
 
@@ -152,37 +199,149 @@ class MpiExecutor final : public Executor {
     if (rank_ != 0 || finished_) return;
     finished_ = true;
     std::string stop;
-    broadcast(stop);
+    broadcast(stop, comm_);
   }
 
   Backend backend() const override { return Backend::mpi; }
   int ranks() const override { return size_; }
   std::vector<RankWork> work() const override { return work_; }
 
+ protected:
+  std::vector<Bytes> run_batch(const std::string& name, const std::vector<Bytes>& inputs,
+                               const OnDone& on_done) override {
+    if (rank_ != 0) throw std::runtime_error("executor: run() on an MPI worker rank");
+    if (finished_) throw std::runtime_error("executor: run() after finish()");
+    const JobFunction& f = kind(name);  // an unknown kind fails before any rank is involved
+    const std::size_t n = inputs.size();
+    if (n == 0) return {};
+    {
+      ByteWriter w;
+      w.put(name).put(inputs);
+      std::string message = w.take();
+      broadcast(message, comm_);
+    }
+
+    std::vector<Finished> done(n);
+    std::vector<int> where(n, 0);  // the rank that ran each job, for failure messages
+    std::size_t next = 0;          // the next job to hand out (root thread only)
+    bool stop = false;             // on_done threw: hand out no more
+    std::exception_ptr callback_error;
+    const auto take = [&]() -> std::optional<std::size_t> {
+      if (stop || next >= n) return std::nullopt;
+      return next++;
+    };
+    const auto record = [&](Finished d, int rank) {
+      work_[rank].jobs += 1;
+      work_[rank].job_seconds += d.seconds;
+      const std::size_t i = d.job;
+      where.at(i) = rank;
+      done.at(i) = std::move(d);
+      if (done[i].ok && on_done && !callback_error) {
+        try {
+          on_done(i, done[i].result);
+        } catch (...) {
+          callback_error = std::current_exception();
+          stop = true;
+        }
+      }
+    };
+
+    const int per_job = job_threads(threads(), (n + size_ - 1) / size_);
+    std::vector<long> running(size_, 0);   // jobs handed to each rank and not yet back
+    std::vector<bool> left(size_, false);  // a worker that has left the batch
+    left[0] = true;
+    int workers_left = 1;
+    {
+      Pool pool(threads(), &f, inputs, per_job);
+      // The root's threads are fed from here too, one job per idle thread.
+      for (int t = 0; t < threads(); ++t)
+        if (auto i = take()) pool.give(*i), ++running[0];
+      while (workers_left < size_ || running[0] > 0) {
+        bool busy = false;
+        for (Finished& d : pool.take_finished()) {
+          --running[0];
+          record(std::move(d), 0);
+          if (auto i = take()) pool.give(*i), ++running[0];
+          busy = true;
+        }
+        std::string msg;
+        int from = MPI_ANY_SOURCE;
+        if (receive(msg, from, kRequest, comm_, true)) {
+          ByteReader r(msg);
+          const std::uint64_t want = r.get<std::uint64_t>();
+          for (Finished& d : get_finished(r)) {
+            --running[from];
+            record(std::move(d), from);
+          }
+          std::vector<std::uint64_t> give;
+          while (give.size() < want)
+            if (auto i = take())
+              give.push_back(*i);
+            else
+              break;
+          running[from] += static_cast<long>(give.size());
+          ByteWriter w;
+          w.put(give);
+          send(w.take(), from, kAnswer, comm_);
+          if (give.empty() && running[from] == 0 && !left[from]) {
+            left[from] = true;
+            ++workers_left;
+          }
+          busy = true;
+        }
+        if (!busy) nap();
+      }
+    }
+    if (callback_error) std::rethrow_exception(callback_error);
+    std::vector<Bytes> results(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!done[i].ok)
+        throw std::runtime_error("job " + std::to_string(i) + " of \"" + name +
+                                 "\" failed on rank " + std::to_string(where[i]) + ": " +
+                                 done[i].result);
+      results[i] = std::move(done[i].result);
+    }
+    return results;
+  }
+
  private:
-  // Runs this rank's share of a broadcast batch; returns its results, ok flags and work.
-  std::string run_share(const std::string& message) const {
+  // A worker's part of one batch: ask for a job per idle thread, run them, send the results
+  // back with the next request, until the root has no more and nothing is running here.
+  void serve_batch(const std::string& message) {
     ByteReader r(message);
     std::string name;
     std::vector<Bytes> inputs;
     r.get(name);
     r.get(inputs);
-    std::vector<const Bytes*> mine;
-    for (std::size_t i = rank_; i < inputs.size(); i += size_) mine.push_back(&inputs[i]);
-    std::vector<Bytes> results;
-    std::vector<char> ok;
-    RankWork batch;
-    try {
-      run_local(kind(name), mine, results, ok, batch);
-    } catch (const std::exception& e) {  // a kind this rank does not know
-      results.assign(mine.size(), e.what());
-      ok.assign(mine.size(), 0);
+    const JobFunction* f = has_kind(name) ? &kind(name) : nullptr;
+    const std::size_t n = inputs.size();
+    Pool pool(threads(), f, inputs, job_threads(threads(), (n + size_ - 1) / size_));
+    std::uint64_t want = static_cast<std::uint64_t>(threads());
+    std::vector<Finished> finished;
+    long running = 0;
+    bool no_more = false;
+    for (;;) {
+      ByteWriter w;
+      w.put(no_more ? std::uint64_t{0} : want);
+      put(w, finished);
+      send(w.take(), 0, kRequest, comm_);
+      std::string answer;
+      int from = 0;
+      receive(answer, from, kAnswer, comm_, false);
+      ByteReader a(answer);
+      const auto jobs = a.get<std::vector<std::uint64_t>>();
+      for (auto i : jobs) pool.give(static_cast<std::size_t>(i));
+      running += static_cast<long>(jobs.size());
+      if (jobs.empty()) no_more = true;
+      if (no_more && running == 0) return;
+      // Wait for at least one finished job; report it with the next request.
+      while ((finished = pool.take_finished()).empty()) nap();
+      running -= static_cast<long>(finished.size());
+      want = finished.size();
     }
-    ByteWriter w;
-    w.put(results).put(ok).put(batch.jobs).put(batch.job_seconds);
-    return w.take();
   }
 
+  MPI_Comm comm_ = MPI_COMM_NULL;
   int rank_ = 0;
   int size_ = 1;
   bool finished_ = false;

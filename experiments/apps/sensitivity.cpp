@@ -1,18 +1,25 @@
 // sensitivity: the one-at-a-time study of the paper's §4 / Table 4. Runs every point of a
-// study (configs/studies/*.yaml) several at once, logging each finished run to
-// <out>/runs.log so a rerun skips what is done, then writes the influence table beside the
-// paper's and the beta / xi curves (Figs. 15-19) as CSV, and (unless --no-report) the plotted
-// page <out>/report/index.html + report.md (io/report_runner; a missing matplotlib only warns).
+// study (configs/studies/*.yaml) through the ensemble executor (several at once on threads,
+// or over the ranks of `mpirun -np K sensitivity ...`), logging each finished run to
+// <out>/runs.log as it finishes so a rerun skips what is done, then writes the influence
+// table beside the paper's and the beta / xi curves (Figs. 15-19) as CSV, and (unless
+// --no-report) the plotted page <out>/report/index.html + report.md (io/report_runner; a
+// missing matplotlib only warns). Under MPI rank 0 alone reads the study's log and writes
+// every file; the other ranks run points.
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <memory>
+#include <mutex>
 #include <sstream>
 
+#include "demcal/ens/bytes.hpp"
+#include "demcal/ens/executor.hpp"
 #include "demcal/exp/analysis/envelope.hpp"
-#include "demcal/exp/job_executor.hpp"
 #include "demcal/exp/sensitivity/influence.hpp"
 #include "demcal/exp/sensitivity/study.hpp"
 #include "demcal/io/atomic_file.hpp"
@@ -31,7 +38,55 @@ const char* kUsage =
     "                   [--quiet]\n"
     "  Runs the study's sweeps (resumable: finished runs are read from DIR/runs.log), then\n"
     "  writes DIR/table4.md, DIR/runs.csv and DIR/fig<N>_<sweep>.csv. DIR defaults to\n"
-    "  sensitivity_<study name>. --no-report: no plotted page DIR/report/index.html.\n";
+    "  sensitivity_<study name>. --no-report: no plotted page DIR/report/index.html.\n"
+    "  --parallel: runs at once (default: the study's `parallel`);\n"
+    "  under `mpirun -np K`, runs at once per rank (default OMP_NUM_THREADS, else the cores\n"
+    "  per rank), the runs spread over the K ranks.\n";
+
+// One point of a study as an executor job: the study file and the point; the result is the
+// point's runs.log line. Every rank loads the study itself (once per file).
+constexpr const char* kPointJob = "sensitivity.point";
+
+void add_point_jobs(ens::Executor& executor) {
+  struct State {
+    std::mutex lock;
+    std::map<std::string, Study> studies;
+    SpecimenCache specimens;
+  };
+  auto state = std::make_shared<State>();
+  executor.add_kind(kPointJob, [state](const ens::Bytes& bytes, int) {
+    ens::ByteReader r(bytes);
+    const auto file = r.get<std::string>();
+    RunPoint p;
+    r.get(p.overrides);
+    r.get(p.seed);
+    r.get(p.sigma_3);
+    r.get(p.key);
+    const Study* st;
+    {
+      std::lock_guard g(state->lock);
+      auto it = state->studies.find(file);
+      if (it == state->studies.end()) it = state->studies.emplace(file, load_study(file)).first;
+      st = &it->second;
+    }
+    return format_record(run_point(*st, p, state->specimens));
+  });
+}
+
+struct UsageExit {};
+
+// --parallel before anything else is parsed: MPI workers parse nothing more.
+int parallel_flag(int argc, char** argv) {
+  for (int i = 1; i + 1 < argc; ++i)
+    if (std::string(argv[i]) == "--parallel") {
+      try {
+        return std::max(0, std::stoi(argv[i + 1]));
+      } catch (...) {
+        return 0;  // reported by the argument parser
+      }
+    }
+  return 0;
+}
 
 std::string fmt(double x, int prec = 3) {
   if (!std::isfinite(x)) return "nan";
@@ -48,7 +103,7 @@ std::string mark(const std::string& ours, const std::string& paper) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+int run(int argc, char** argv, std::unique_ptr<ens::Executor> executor) {
   std::cout << io::version_line("sensitivity") << std::endl;
   std::string study_file, out_dir;
   int parallel = 0;
@@ -58,7 +113,7 @@ int main(int argc, char** argv) {
     auto next = [&]() -> std::string {
       if (i + 1 >= argc) {
         std::cerr << "sensitivity: " << a << " needs a value\n" << kUsage;
-        std::exit(2);
+        throw UsageExit{};  // not exit(): the executor must release MPI workers
       }
       return argv[++i];
     };
@@ -96,7 +151,13 @@ int main(int argc, char** argv) {
     const auto t0 = std::chrono::steady_clock::now();
     const Study st = load_study(study_file);
     if (out_dir.empty()) out_dir = "sensitivity_" + st.name;
-    if (parallel == 0) parallel = st.parallel;
+    if (!executor) {  // not under MPI: the study says how many runs at once
+      if (parallel == 0) parallel = st.parallel;
+      executor = ens::make_executor(
+          {.choice = ens::ExecutorOptions::Choice::threads, .threads = parallel});
+      add_point_jobs(*executor);
+    }
+    parallel = executor->threads();
     io::ensure_directory(out_dir);
     const std::string log_file = out_dir + "/runs.log";
     std::vector<RunPoint> plan = plan_runs(st);
@@ -123,19 +184,25 @@ int main(int argc, char** argv) {
     for (long s : st.seeds) std::cout << " " << s;
     std::cout << ", fidelity " << st.fidelity << ", sigma_3 " << st.sigma_3 / 1e6 << " MPa), "
               << plan.size() - todo.size() << " already in " << log_file << ", " << todo.size()
-              << " to run, " << parallel << " at once" << std::endl;
+              << " to run, " << parallel << " at once"
+              << (executor->ranks() > 1
+                      ? " on each of " + std::to_string(executor->ranks()) + " MPI ranks"
+                      : "")
+              << std::endl;
 
     std::size_t ran = 0;
     if (!report_only && !todo.empty()) {
       ran = todo.size();
-      SpecimenCache cache;
-      std::vector<exp::Job> jobs;
-      for (const RunPoint* p : todo)
-        jobs.push_back([&st, p, &cache] { return format_record(run_point(st, *p, cache)); });
+      const std::string study_path = std::filesystem::absolute(study_file).string();
+      std::vector<ens::Bytes> jobs;
+      for (const RunPoint* p : todo) {
+        ens::ByteWriter w;
+        w.put(study_path).put(p->overrides).put(p->seed).put(p->sigma_3).put(p->key);
+        jobs.push_back(w.take());
+      }
       std::size_t finished = 0;
-      exp::ExecutorOptions opt;
-      opt.parallel = parallel;
-      opt.on_done = [&](std::size_t k, const std::string& line) {
+      // On the root, as each run finishes (on any rank): a killed study keeps every run done.
+      const auto on_done = [&](std::size_t k, const std::string& line) {
         {
           std::ofstream log(log_file, std::ios::app);
           log << line << '\n';
@@ -159,7 +226,11 @@ int main(int argc, char** argv) {
                   << (r->ok ? "" : " (" + r->failure + ")") << "; elapsed " << fmt(el, 4)
                   << " s, about " << fmt(eta_s, 3) << " s left" << std::endl;
       };
-      exp::run_jobs(jobs, opt);
+      executor->run(kPointJob, jobs, on_done);
+      if (!quiet && executor->ranks() > 1)
+        for (const ens::RankWork& w : executor->work())
+          std::cout << "rank " << w.rank << ": " << w.jobs << " runs, " << fmt(w.job_seconds, 4)
+                    << " s in runs" << std::endl;
     }
 
     // Tables and curves.
@@ -183,7 +254,10 @@ int main(int argc, char** argv) {
     for (long s : st.seeds) md << " " << s;
     md << "; " << plan.size() << " distinct runs (" << failed << " failed), up to " << balls
        << " balls; sum of run wall times " << fmt(run_seconds, 4) << " s (runs " << parallel
-       << " at once; this invocation ran " << ran << " of them in " << fmt(wall, 4) << " s).\n\n";
+       << " at once"
+       << (executor->ranks() > 1 ? " on each of " + std::to_string(executor->ranks()) + " ranks"
+                                 : "")
+       << "; this invocation ran " << ran << " of them in " << fmt(wall, 4) << " s).\n\n";
     md << "Rule: on the eta_f grid points in [" << st.rule.eta_lo << ", " << st.rule.eta_hi
        << "] where every run of a sweep has a value, S = mean over eta of (max - min) of the "
           "seed-mean curves; sigma = seed-to-seed standard deviation pooled over values and "
@@ -337,5 +411,29 @@ int main(int argc, char** argv) {
   } catch (const std::exception& e) {
     std::cerr << "sensitivity: " << e.what() << std::endl;
     return 1;
+  }
+}
+
+int main(int argc, char** argv) {
+  // Under mpirun the executor comes first: the workers only serve the root's runs, and the
+  // root parses, runs and writes (and releases the workers however it ends).
+  std::unique_ptr<ens::Executor> executor;
+  try {
+    if (ens::launched_by_mpi()) {
+      executor = ens::make_executor({.threads = parallel_flag(argc, argv)});
+      add_point_jobs(*executor);
+      if (!executor->is_root()) {
+        executor->serve();
+        return 0;
+      }
+    }
+  } catch (const std::exception& e) {
+    std::cerr << "sensitivity: " << e.what() << std::endl;
+    return 1;
+  }
+  try {
+    return run(argc, argv, std::move(executor));
+  } catch (const UsageExit&) {
+    return 2;
   }
 }

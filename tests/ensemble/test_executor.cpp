@@ -4,6 +4,7 @@
 // the serial one by the mpirun tests in tests/ensemble/CMakeLists.txt.)
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
 #include <cstdlib>
 #include <limits>
@@ -117,6 +118,39 @@ TEST(Executor, AFailingJobNamesItselfAndTheKind) {
     EXPECT_NE(m.find("thirteen is unlucky"), std::string::npos) << m;
   }
   EXPECT_THROW(e->run("no_such_kind", jobs(1)), std::runtime_error);
+}
+
+TEST(Executor, OnDoneSeesEveryJobOnceNeverTwoAtATime) {
+  const auto in = jobs(30);
+  const auto expected = loop(in);
+  auto e = local(ens::ExecutorOptions::Choice::threads, 4);
+  std::vector<int> seen(in.size(), 0);
+  std::atomic<int> inside{0};
+  bool overlap = false, right = true;
+  e->run("work", in, [&](std::size_t i, const ens::Bytes& result) {
+    if (inside++ > 0) overlap = true;
+    ++seen.at(i);
+    right = right && result == expected[i];
+    std::this_thread::sleep_for(std::chrono::microseconds(200));
+    --inside;
+  });
+  EXPECT_FALSE(overlap);
+  EXPECT_TRUE(right);
+  EXPECT_EQ(seen, std::vector<int>(in.size(), 1));
+}
+
+TEST(Executor, AnOnDoneThatThrowsStopsTheBatchAndIsRethrown) {
+  auto e = local(ens::ExecutorOptions::Choice::threads, 2);
+  int calls = 0;
+  EXPECT_THROW(e->run("work", jobs(40),
+                      [&](std::size_t, const ens::Bytes&) {
+                        ++calls;
+                        throw std::logic_error("disk full");
+                      }),
+               std::logic_error);
+  EXPECT_EQ(calls, 1);
+  EXPECT_LT(e->work()[0].jobs, 40);                   // no job was started after the callback threw
+  EXPECT_EQ(e->run("work", jobs(3)), loop(jobs(3)));  // and the executor still works
 }
 
 TEST(Executor, JobsGetTheThreadsLeftOver) {

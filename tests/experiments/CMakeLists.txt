@@ -45,3 +45,14 @@ demcal_add_test(NAME test_sensitivity SOURCES test_sensitivity.cpp LIBS demcal_e
 
 # Triaxial tests as executor jobs (issue 10): bitwise the direct run. Two ci runs (~5 s).
 demcal_add_test(NAME test_triaxial_jobs SOURCES test_triaxial_jobs.cpp LIBS demcal_experiments)
+
+# sensitivity_mpi_np2 (issue 10): the two-run study serially and under mpirun, same results.
+if(DEMCAL_MPI)
+  string(REPLACE ";" "|" mpirun_bar "${DEMCAL_MPIRUN}")
+  add_test(NAME sensitivity_mpi_np2
+    COMMAND ${CMAKE_COMMAND} -DSENSITIVITY=$<TARGET_FILE:sensitivity> "-DMPIRUN=${mpirun_bar}"
+            -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/sensitivity_mpi
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/sensitivity_mpi.cmake)
+  set_tests_properties(sensitivity_mpi_np2 PROPERTIES LABELS mpi TIMEOUT 300
+                       ENVIRONMENT "${DEMCAL_MPIRUN_ENV}")
+endif()

@@ -1,43 +1,19 @@
-// The sensitivity study's pieces without DEM runs: the job executor keeps job order, log
-// records round-trip, the influence rule on synthetic curves (reference: noise alone must rate
-// Low, a shift of many noise widths High), and Morris effects of known functions (reference:
-// a linear function's elementary effects are its coefficients exactly, with zero spread).
+// The sensitivity study's pieces without DEM runs (the executor that runs the points is tested
+// in tests/ensemble): log records round-trip, the influence rule on synthetic curves (reference:
+// noise alone must rate Low, a shift of many noise widths High), and Morris effects of known
+// functions (reference: a linear function's elementary effects are its coefficients exactly, with
+// zero spread).
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
-#include <thread>
 
-#include "demcal/exp/job_executor.hpp"
 #include "demcal/exp/sensitivity/influence.hpp"
 #include "demcal/exp/sensitivity/morris.hpp"
 #include "demcal/exp/sensitivity/study.hpp"
 
 namespace demcal::exp::sensitivity {
 namespace {
-
-TEST(JobExecutor, ResultsInJobOrderAndEachDoneReportedOnce) {
-  std::vector<Job> jobs;
-  for (int k = 0; k < 20; ++k)
-    jobs.push_back([k] {
-      std::this_thread::sleep_for(std::chrono::milliseconds((20 - k) % 7));
-      return std::to_string(k * k);
-    });
-  std::vector<int> seen(20, 0);
-  ExecutorOptions opt;
-  opt.parallel = 3;
-  opt.on_done = [&](std::size_t k, const std::string& r) {
-    ++seen[k];
-    EXPECT_EQ(r, std::to_string(k * k));
-  };
-  const std::vector<std::string> out = run_jobs(jobs, opt);
-  for (int k = 0; k < 20; ++k) {
-    EXPECT_EQ(out[k], std::to_string(k * k));
-    EXPECT_EQ(seen[k], 1);
-  }
-  jobs[5] = []() -> std::string { throw std::runtime_error("boom"); };
-  EXPECT_THROW(run_jobs(jobs, opt), std::runtime_error);
-}
 
 TEST(StudyLog, RecordRoundTripsAndTornLinesAreRejected) {
   RunRecord r;

@@ -4,16 +4,19 @@
 // nothing of DEM, triaxial tests or optimizers; callers encode their jobs with bytes.hpp.
 //
 // Under MPI the program is driven by rank 0 (the root) alone: it calls run(), writes every
-// output, and the other ranks sit in serve() executing their share of each batch. So every
+// output, and the other ranks sit in serve() executing the jobs the root hands them. So every
 // process registers the same job kinds, then:
 //
 //   auto executor = ens::make_executor({});       // MPI when launched by mpirun
-//   executor->add_kind("dem.triaxial", run_one_test);
+//   executor->add_kind("exp.triaxial", run_one_test);
 //   if (!executor->is_root()) { executor->serve(); return 0; }
-//   ... the program, with executor->run("dem.triaxial", jobs) wherever it has an ensemble ...
+//   ... the program, with executor->run("exp.triaxial", jobs) wherever it has an ensemble ...
 //
-// The root's executor tells the workers to stop when it is destroyed (or at finish()), also
-// when the root leaves by an exception, so a failing root never leaves ranks hanging.
+// Jobs are handed out one at a time as threads free up (on every rank, the root's included),
+// so long and short jobs balance; each finished job can be reported to the root at once
+// (run's on_done), so a program can log it before the batch ends. The root's executor tells
+// the workers to stop when it is destroyed (or at finish()), also when the root leaves by an
+// exception, so a failing root never leaves ranks hanging.
 #pragma once
 
 #include <functional>
@@ -32,6 +35,12 @@ namespace demcal::ens {
 // the function must be safe to call from several threads at once. A job that throws makes
 // run() throw on the root, naming the kind, the job and the message.
 using JobFunction = std::function<Bytes(const Bytes& input, int threads)>;
+
+// Called on the root for each job that finished without throwing, with its index and result,
+// in completion order and never two at once. Where a program logs finished work, so that a
+// run killed later loses nothing that finished. If it throws, no further job is started; the
+// running ones finish and run() rethrows the exception.
+using OnDone = std::function<void(std::size_t job, const Bytes& result)>;
 
 enum class Backend { serial, threads, mpi };
 const char* backend_name(Backend b);
@@ -59,10 +68,13 @@ class Executor {
   void add_kind(const std::string& name, JobFunction function);
   bool has_kind(const std::string& name) const { return kinds_.count(name) > 0; }
 
-  // Runs `function(kind)` on every input and returns the results in input order. On the root
-  // only (under MPI the workers take part from serve()). Throws std::runtime_error for an
-  // unknown kind or a job that threw.
-  virtual std::vector<Bytes> run(const std::string& kind, const std::vector<Bytes>& inputs) = 0;
+  // Runs the function of `kind` on every input and returns the results in input order. On
+  // the root only (under MPI the workers take part from serve()). Throws std::runtime_error
+  // for an unknown kind, or after the batch for the failed job of lowest index.
+  std::vector<Bytes> run(const std::string& kind, const std::vector<Bytes>& inputs,
+                         const OnDone& on_done = {}) {
+    return run_batch(kind, inputs, on_done);
+  }
 
   // Whether this process drives the program: always, except on MPI ranks other than 0.
   virtual bool is_root() const { return true; }
@@ -79,11 +91,12 @@ class Executor {
 
  protected:
   explicit Executor(int threads) : threads_(threads) {}
+  virtual std::vector<Bytes> run_batch(const std::string& kind, const std::vector<Bytes>& inputs,
+                                       const OnDone& on_done) = 0;
   const JobFunction& kind(const std::string& name) const;
-  // Runs `f` on `inputs` with this process's threads, results in the same order; a job that
-  // throws gives ok[i] = 0 and its message as the result. Adds the jobs and their time to `work`.
-  void run_local(const JobFunction& f, const std::vector<const Bytes*>& inputs,
-                 std::vector<Bytes>& results, std::vector<char>& ok, RankWork& work) const;
+  // Threads for each job when `jobs` jobs share `threads` threads: the threads left over when
+  // there are fewer jobs than threads go to the jobs' own engines.
+  static int job_threads(int threads, std::size_t jobs);
 
  private:
   std::map<std::string, JobFunction> kinds_;
