@@ -15,7 +15,7 @@ foreach(run serial mpi)
     set(launcher ${mpirun})
   endif()
   string(TIMESTAMP t0 "%s")
-  execute_process(COMMAND ${launcher} "${CALIBRATE}" ${args} --out "${WORK}/${run}"
+  execute_process(COMMAND ${launcher} "${CALIBRATE}" ${args} --out "${WORK}/${run}" --no-report
                   OUTPUT_FILE "${WORK}/${run}.out" ERROR_FILE "${WORK}/${run}.err"
                   RESULT_VARIABLE rc)
   string(TIMESTAMP t1 "%s")

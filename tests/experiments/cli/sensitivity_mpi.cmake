@@ -14,7 +14,7 @@ foreach(run serial mpi)
     set(launcher ${mpirun})
   endif()
   string(TIMESTAMP t0 "%s")
-  execute_process(COMMAND ${launcher} "${SENSITIVITY}" --study "${study}" --out "${WORK_DIR}/${run}"
+  execute_process(COMMAND ${launcher} "${SENSITIVITY}" --study "${study}" --out "${WORK_DIR}/${run}" --no-report
                   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
   string(TIMESTAMP t1 "%s")
   math(EXPR dt "${t1} - ${t0}")
