@@ -44,7 +44,7 @@ const char* kUsage =
     "runs/<target>-<fidelity>.\n"
     "  Rerun the same command with the same --out to resume: finished evaluations are reused.\n"
     "  --no-report: skip the rerun of the fitted point with cycles (<out>/best) and the plotted\n"
-    "  report (<out>/report/index.html, report.md); `report <out>` makes it later.\n";
+    "  report (<out>/report/index.html, report.md); `report <out>` makes it later.\n"
     "  --threads: threads per process (per MPI rank); default OMP_NUM_THREADS, else the CPUs\n"
     "  the process may use. Under `mpirun -np K` the DEM runs are spread over K ranks.\n";
 
@@ -104,10 +104,9 @@ int run(int argc, char** argv, ens::Executor& executor) {
       make_report = false;
       continue;
     }
-    static const std::vector<std::string> flags{"--target",    "--config", "--fidelity",
-                                                "--seed",      "--out",    "--budget",
-                                                "--optimizer", "--model",  "--wall-time",
-                                                "--threads"};
+    static const std::vector<std::string> flags{"--target",    "--config", "--fidelity",  "--seed",
+                                                "--out",       "--budget", "--optimizer", "--model",
+                                                "--wall-time", "--threads"};
     if (std::find(flags.begin(), flags.end(), a) == flags.end())
       throw UsageError("unknown option \"" + a + "\" (allowed: " + join_names(flags) +
                        ", --quiet, --check, --no-report, --help)");
@@ -234,7 +233,8 @@ int run(int argc, char** argv, ens::Executor& executor) {
         io::Provenance prov = io::make_provenance("calibrate", argc, argv);
         std::cout << "rerunning the fitted point with cycles to the final strain -> " << out
                   << "/best" << std::endl;
-        std::cout << cal::write_best_point_run(out + "/best", config, objective, result, prov);
+        std::cout << cal::write_best_point_run(out + "/best", config, objective, result, prov,
+                                               executor);
       } catch (const std::exception& e) {
         std::cerr << "calibrate: warning: the rerun of the fitted point failed: " << e.what()
                   << std::endl;

@@ -1,20 +1,18 @@
 // The fitted point rerun with cycles to the final strain (best_point_run.hpp).
 #include "demcal/cal/best_point_run.hpp"
 
-#include <algorithm>
-#include <atomic>
 #include <map>
-#include <thread>
+#include <optional>
 
 #include "demcal/cal/residuals.hpp"
-#include "demcal/exp/triaxial.hpp"
+#include "demcal/exp/triaxial_jobs.hpp"
 #include "demcal/exp/triaxial_output.hpp"
 
 namespace demcal::cal {
 
 std::string write_best_point_run(const std::string& dir, const CalibrationConfig& config,
                                  const Objective& objective, const CalibrationResult& result,
-                                 const io::Provenance& provenance) {
+                                 const io::Provenance& provenance, ens::Executor& executor) {
   // The overrides the objective applied to this point (Objective::model_input).
   std::map<std::string, std::string> overrides = config.fixed;
   const ParameterSpace& space = objective.space();
@@ -22,29 +20,18 @@ std::string write_best_point_run(const std::string& dir, const CalibrationConfig
     overrides[space[i].path] = space.scene_text(i, result.best.x.at(i));
   overrides["specimen.fidelity"] = config.fidelity;
   overrides["numerics.seed"] = std::to_string(result.best.seed);
-  exp::Scene scene = exp::load_scene(config.scene_file, overrides);
-  scene.numerics.threads = 1;  // the tests run side by side below
-  const auto specimen = exp::generate_specimen(scene);
+  const exp::Scene scene = exp::load_scene(config.scene_file, overrides);
 
-  const std::vector<TestRequest> requests = test_requests(objective.target(), config.weights);
-  std::vector<exp::TriaxialResult> results(requests.size());
-  std::atomic<std::size_t> next{0};
-  const auto work = [&] {
-    for (std::size_t k; (k = next++) < requests.size();) {
-      exp::TriaxialRequest r;
-      r.sigma_3 = requests[k].sigma_3;
-      r.peak_estimate = requests[k].peak_estimate;
-      r.cycles = !scene.protocol.cycle_fractions.empty();
-      r.stop_after_peak = false;
-      results[k] = exp::run_triaxial(scene, r, specimen);
-    }
-  };
-  const unsigned workers =
-      std::min<std::size_t>(requests.size(), std::max(1u, std::thread::hardware_concurrency()));
-  std::vector<std::thread> pool;
-  for (unsigned w = 1; w < workers; ++w) pool.emplace_back(work);
-  work();
-  for (auto& t : pool) t.join();
+  std::vector<exp::TriaxialJob> jobs;
+  for (const TestRequest& req : test_requests(objective.target(), config.weights)) {
+    exp::TriaxialJob job{config.scene_file, overrides, "", std::nullopt, {}};
+    job.request.sigma_3 = req.sigma_3;
+    job.request.peak_estimate = req.peak_estimate;
+    job.request.cycles = !scene.protocol.cycle_fractions.empty();
+    job.request.stop_after_peak = false;
+    jobs.push_back(std::move(job));
+  }
+  const std::vector<exp::TriaxialResult> results = exp::run_triaxial_jobs(executor, jobs);
   exp::write_triaxial_results(dir, scene, results, provenance);
   return exp::summary_table(results);
 }
