@@ -7,8 +7,8 @@ set -euo pipefail
 # build the fuzz target (fuzz/, the `fuzz` preset) that .ci/run runs briefly.
 pkgs=(build-essential cmake git pkg-config libeigen3-dev libceres-dev libnlopt-cxx-dev libhdf5-dev
       libyaml-cpp-dev libgtest-dev libgmock-dev libbenchmark-dev
-      python3 python3-matplotlib python3-h5py python3-yaml chromium clang libclang-rt-14-dev
-      libomp-dev)
+      python3 python3-matplotlib python3-h5py python3-yaml chromium openmpi-bin libopenmpi-dev
+      clang libclang-rt-14-dev libomp-dev)
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -1,6 +1,8 @@
 // Writing and reading the HDF5 evaluation log (evaluation_log.hpp).
 #include "demcal/cal/evaluation_log.hpp"
 
+#include <algorithm>
+
 #include <cstring>
 #include <sstream>
 #include <stdexcept>
@@ -52,6 +54,10 @@ EvaluationLog::EvaluationLog(std::string path, LogHeader header)
 
 void EvaluationLog::append(const std::vector<Evaluation>& evaluations) {
   evaluations_.insert(evaluations_.end(), evaluations.begin(), evaluations.end());
+  // Rows in index order: points of a batch arrive in the order they finish, which depends on
+  // threads and ranks; the file must not.
+  std::stable_sort(evaluations_.begin(), evaluations_.end(),
+                   [](const Evaluation& a, const Evaluation& b) { return a.index < b.index; });
   write();
 }
 

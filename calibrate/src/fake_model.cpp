@@ -6,6 +6,9 @@
 #include <cstdint>
 #include <cstring>
 #include <thread>
+#include <stdexcept>
+
+#include "demcal/cal/model_codec.hpp"
 
 namespace demcal::cal {
 namespace {
@@ -105,6 +108,44 @@ std::vector<MacroResult> FakeModel::operator()(const std::vector<ModelInput>& in
 
 BatchModel as_batch_model(std::shared_ptr<FakeModel> model) {
   return [model](const std::vector<ModelInput>& inputs) { return (*model)(inputs); };
+}
+
+void add_fake_jobs(ens::Executor& executor) {
+  if (executor.has_kind(kFakeJob)) return;
+  executor.add_kind(kFakeJob, [](const ens::Bytes& bytes, int) {
+    ens::ByteReader r(bytes);
+    const double noise = r.get<double>();
+    const double delay = r.get<double>();
+    ModelInput in;
+    get(r, in);
+    if (delay > 0) std::this_thread::sleep_for(std::chrono::duration<double>(delay));
+    return encode(FakeModel(FakeModelOptions{.noise = noise, .failure = {}}).evaluate(in));
+  });
+}
+
+BatchModel make_fake_model(const FakeModelOptions& options, ens::Executor& executor) {
+  if (options.failure)
+    throw std::invalid_argument("make_fake_model: a failure function cannot be sent to ranks");
+  add_fake_jobs(executor);
+  const double noise = options.noise, delay = options.delay_seconds;
+  return [noise, delay, &executor](const std::vector<ModelInput>& inputs) {
+    std::vector<ens::Bytes> jobs;
+    for (const auto& in : inputs) {
+      ens::ByteWriter w;
+      w.put(noise);
+      w.put(delay);
+      put(w, in);
+      jobs.push_back(w.take());
+    }
+    // Each point is handed on (to the log) as its job finishes, on the root.
+    const auto on_done = [&inputs](std::size_t job, const ens::Bytes& bytes) {
+      if (inputs[job].on_done) inputs[job].on_done(decode<MacroResult>(bytes));
+    };
+    std::vector<MacroResult> out;
+    for (const auto& bytes : executor.run(kFakeJob, jobs, on_done))
+      out.push_back(decode<MacroResult>(bytes));
+    return out;
+  };
 }
 
 }  // namespace demcal::cal
