@@ -13,25 +13,7 @@ file(WRITE "${WORK_DIR}/a_file" "x")
 set(ci "${SOURCE_DIR}/configs/calibrations/ci.yaml")
 set(failures "")
 
-function(expect name code)
-  cmake_parse_arguments(E "" "" "MATCHES;COMMAND" ${ARGN})
-  execute_process(COMMAND ${E_COMMAND} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err
-                  TIMEOUT 60)
-  set(bad "")
-  if(NOT rc STREQUAL "${code}")
-    set(bad "exit ${rc}, expected ${code}")
-  endif()
-  foreach(re IN LISTS E_MATCHES)
-    if(NOT err MATCHES "${re}")
-      set(bad "${bad}; stderr does not match \"${re}\"")
-    endif()
-  endforeach()
-  if(bad)
-    set(failures "${failures}\n${name}: ${bad}\n  stderr: ${err}" PARENT_SCOPE)
-  else()
-    message(STATUS "ok: ${name}")
-  endif()
-endfunction()
+include("${CMAKE_CURRENT_LIST_DIR}/../../cli_expect.cmake")
 
 expect(unknown_target 2
        MATCHES "unknown target \"weng2013_groupC\" \\(known targets: weng2013_groupA, weng2013_groupB\\)"

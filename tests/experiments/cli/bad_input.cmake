@@ -15,27 +15,7 @@ file(WRITE "${WORK_DIR}/a_file" "x")
 set(scene "${SOURCE_DIR}/configs/scenes/weng2013_groupB.yaml")
 set(failures "")
 
-# expect(NAME CODE REGEX... COMMAND args...): runs the command; the exit code must be CODE and
-# stderr must match every REGEX.
-function(expect name code)
-  cmake_parse_arguments(E "" "" "MATCHES;COMMAND" ${ARGN})
-  execute_process(COMMAND ${E_COMMAND} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err
-                  TIMEOUT 60)
-  set(bad "")
-  if(NOT rc STREQUAL "${code}")
-    set(bad "exit ${rc}, expected ${code}")
-  endif()
-  foreach(re IN LISTS E_MATCHES)
-    if(NOT err MATCHES "${re}")
-      set(bad "${bad}; stderr does not match \"${re}\"")
-    endif()
-  endforeach()
-  if(bad)
-    set(failures "${failures}\n${name}: ${bad}\n  stderr: ${err}" PARENT_SCOPE)
-  else()
-    message(STATUS "ok: ${name}")
-  endif()
-endfunction()
+include("${CMAKE_CURRENT_LIST_DIR}/../../cli_expect.cmake")
 
 expect(triaxial_missing_scene 2 MATCHES "scene file not found: ${WORK_DIR}/none.yaml"
        COMMAND "${TRIAXIAL}" --scene "${WORK_DIR}/none.yaml")
