@@ -230,6 +230,14 @@ void H5Writer::check_open(const std::string& what) const {
   if (file_ < 0) fail(path_, "cannot write " + what + ": file already committed");
 }
 
+long long H5Writer::open_member_group(const std::string& group_path, const std::string& name,
+                                      std::string& full) {
+  full = member(group_path, name);
+  check_open("\"" + full + "\"");
+  check_name(path_, name);
+  return open_group(group_path);
+}
+
 long long H5Writer::open_group(const std::string& group_path) {
   const hid_t file = static_cast<hid_t>(file_);
   std::string prefix;
@@ -294,46 +302,36 @@ void write_2d(hid_t group, const std::string& file, const std::string& full, con
 
 void H5Writer::write_float_series(const std::string& group_path, const std::string& name,
                                   const std::vector<float>& values) {
-  const std::string full = member(group_path, name);
-  check_open("\"" + full + "\"");
-  check_name(path_, name);
-  Handle g(static_cast<hid_t>(open_group(group_path)), H5Gclose);
+  std::string full;
+  Handle g(static_cast<hid_t>(open_member_group(group_path, name, full)), H5Gclose);
   write_1d(g.get(), path_, full, name.c_str(), H5T_IEEE_F32LE, H5T_NATIVE_FLOAT, values);
 }
 
 void H5Writer::write_matrix(const std::string& group_path, const std::string& name,
                             std::size_t rows, std::size_t cols, const std::vector<double>& data) {
-  const std::string full = member(group_path, name);
-  check_open("\"" + full + "\"");
-  check_name(path_, name);
-  Handle g(static_cast<hid_t>(open_group(group_path)), H5Gclose);
+  std::string full;
+  Handle g(static_cast<hid_t>(open_member_group(group_path, name, full)), H5Gclose);
   write_2d(g.get(), path_, full, name.c_str(), H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, rows, cols, data);
 }
 
 void H5Writer::write_matrix(const std::string& group_path, const std::string& name,
                             std::size_t rows, std::size_t cols, const std::vector<float>& data) {
-  const std::string full = member(group_path, name);
-  check_open("\"" + full + "\"");
-  check_name(path_, name);
-  Handle g(static_cast<hid_t>(open_group(group_path)), H5Gclose);
+  std::string full;
+  Handle g(static_cast<hid_t>(open_member_group(group_path, name, full)), H5Gclose);
   write_2d(g.get(), path_, full, name.c_str(), H5T_IEEE_F32LE, H5T_NATIVE_FLOAT, rows, cols, data);
 }
 
 void H5Writer::write_series(const std::string& group_path, const std::string& name,
                             const std::vector<double>& values) {
-  const std::string full = member(group_path, name);
-  check_open("\"" + full + "\"");
-  check_name(path_, name);
-  Handle g(static_cast<hid_t>(open_group(group_path)), H5Gclose);
+  std::string full;
+  Handle g(static_cast<hid_t>(open_member_group(group_path, name, full)), H5Gclose);
   write_1d(g.get(), path_, full, name.c_str(), H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, values);
 }
 
 void H5Writer::write_int_series(const std::string& group_path, const std::string& name,
                                 const std::vector<long long>& values) {
-  const std::string full = member(group_path, name);
-  check_open("\"" + full + "\"");
-  check_name(path_, name);
-  Handle g(static_cast<hid_t>(open_group(group_path)), H5Gclose);
+  std::string full;
+  Handle g(static_cast<hid_t>(open_member_group(group_path, name, full)), H5Gclose);
   write_1d(g.get(), path_, full, name.c_str(), H5T_STD_I64LE, H5T_NATIVE_LLONG, values);
 }
 
@@ -370,10 +368,8 @@ void H5Writer::write_table(const std::string& group_path, const std::string& nam
 
 void H5Writer::write_string(const std::string& group_path, const std::string& name,
                             const std::string& text) {
-  const std::string full = member(group_path, name);
-  check_open("\"" + full + "\"");
-  check_name(path_, name);
-  Handle g(static_cast<hid_t>(open_group(group_path)), H5Gclose);
+  std::string full;
+  Handle g(static_cast<hid_t>(open_member_group(group_path, name, full)), H5Gclose);
   if (H5Lexists(g.get(), name.c_str(), H5P_DEFAULT) > 0)
     fail(path_, "\"" + full + "\" already exists");
   Handle type(string_type(text.size()), H5Tclose);

@@ -85,6 +85,10 @@ class H5Writer {
 
  private:
   long long open_group(const std::string& group_path);    // returns an hid_t, creates groups
+  // The checks every dataset write starts with (file open, valid name), then open_group;
+  // sets `full` to the dataset's path.
+  long long open_member_group(const std::string& group_path, const std::string& name,
+                              std::string& full);
   long long open_object(const std::string& object_path);  // group or dataset, for attributes
   void check_open(const std::string& what) const;
   void write_scalar_attr(const std::string& object_path, const std::string& key,
