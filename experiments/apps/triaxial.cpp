@@ -10,6 +10,7 @@
 #include <omp.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -132,14 +133,28 @@ int main(int argc, char** argv) {
               scene.specimen.fidelity.name.c_str(), scene.numerics.seed, pressures.size());
   std::shared_ptr<const exp::Specimen> spec;
   try {
-    spec = exp::generate_specimen(scene);
+    exp::GenerationProgress show;
+    if (!quiet && isatty(2)) {
+      const auto t0 = std::chrono::steady_clock::now();
+      show = [t0](const exp::GenerationStatus& g) {
+        const double el =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        std::fprintf(stderr,
+                     "\r  generation %-12s step %7ld  rebuilds %6ld  unbalanced %.3g  %6.1f s   ",
+                     g.phase.c_str(), g.steps, g.rebuilds, g.unbalanced_force_ratio, el);
+        std::fflush(stderr);
+      };
+    }
+    spec = exp::generate_specimen(scene, show);
+    if (show) std::fprintf(stderr, "\n");
   } catch (const std::exception& e) {
     std::cerr << "triaxial: specimen generation failed: " << e.what() << "\n";
     return io::kExitRunFailed;
   }
   for (const std::string& w : spec->warnings) std::cerr << "warning: " << w << "\n";
-  std::printf("specimen: %zu balls, porosity %.4f, d50 %.1f mm, %ld generation steps\n",
-              spec->pos.size(), spec->porosity, 1e3 * spec->d50, spec->steps);
+  std::printf("specimen: %zu balls, porosity %.4f, d50 %.1f mm, %ld generation steps, %.1f s\n",
+              spec->pos.size(), spec->porosity, 1e3 * spec->d50, spec->steps,
+              spec->wall_seconds);
   std::vector<exp::TriaxialResult> results(pressures.size());
   const bool parallel = pressures.size() > 1;
 #pragma omp parallel for schedule(dynamic) if (parallel)

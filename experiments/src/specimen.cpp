@@ -2,6 +2,7 @@
 #include "demcal/exp/specimen.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -147,7 +148,9 @@ std::string specimen_key(const Scene& s) {
   return k.str();
 }
 
-std::shared_ptr<const Specimen> generate_specimen(const Scene& scene) {
+std::shared_ptr<const Specimen> generate_specimen(const Scene& scene,
+                                                  const GenerationProgress& progress) {
+  const auto t_start = std::chrono::steady_clock::now();
   const Fidelity& level = scene.specimen.fidelity;
   auto spec = std::make_shared<Specimen>();
   spec->cylinder_radius = 0.5 * level.specimen_diameter;
@@ -235,13 +238,18 @@ std::shared_ptr<const Specimen> generate_specimen(const Scene& scene) {
     }
     w.invalidate();
     w.step(cycle_steps);
+    if (progress)
+      progress({"growth " + std::to_string(k) + "/" + std::to_string(stages), w.step_count(),
+                w.rebuilds(), w.unbalanced_force_ratio()});
   }
   // Equilibrate: until the unbalanced-force ratio is small (or a step cap).
   long settle = 0;
   while (settle < 40000) {
     w.step(500);
     settle += 500;
-    if (w.unbalanced_force_ratio() < 0.01) break;
+    const double ufr = w.unbalanced_force_ratio();
+    if (progress) progress({"settle", w.step_count(), w.rebuilds(), ufr});
+    if (ufr < 0.01) break;
   }
   // Deep overlaps: at wide gradings a matrix ball can end up wedged between gravel (measured
   // at the standard level: 261 pairs above 0.4 of the smaller radius, the deepest 0.71, and
@@ -262,7 +270,11 @@ std::shared_ptr<const Specimen> generate_specimen(const Scene& scene) {
     dem::LinearLaw frictionless = w.ball_law;
     frictionless.friction = 0.0;
     w.set_ball_law(frictionless);
-    for (int round = 0; round < 10 && deepest_overlap() > kDeep; ++round) w.step(2000);
+    for (int round = 0; round < 10 && deepest_overlap() > kDeep; ++round) {
+      w.step(2000);
+      if (progress)
+        progress({"rearrange", w.step_count(), w.rebuilds(), w.unbalanced_force_ratio()});
+    }
     dem::LinearLaw law = w.ball_law;
     law.friction = scene.specimen.generation_friction;
     w.set_ball_law(law);
@@ -312,6 +324,8 @@ std::shared_ptr<const Specimen> generate_specimen(const Scene& scene) {
     }
   }
   spec->mean_overlap_ratio = touching ? sum_ratio / static_cast<double>(touching) : 0.0;
+  spec->wall_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
   if (spec->mean_overlap_ratio > 0.1) {
     std::ostringstream m;
     m << "specimen.porosity " << scene.specimen.porosity << " (" << porosity

@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <numbers>
 #include <sstream>
 
@@ -94,12 +95,21 @@ TriaxialResult run_triaxial(const Scene& scene, const TriaxialRequest& req,
     // Servo speed cap: fast enough to follow the specimen, small against the ball size.
     const double vmax = std::max(0.05, 20.0 * eps_dot * spec.height);
 
+    // Time left while shearing: the shearing time so far scaled to the maximum axial strain.
+    double shear_started = -1.0;
     auto progress = [&](const char* stage, double eps, double q) {
       if (!req.progress) return;
       const double el =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      std::fprintf(stderr, "\r  sigma_3 %.2f MPa  %-13s eps_1 %5.2f %%  q %7.3f MPa  %6.1f s",
-                   sigma_3 / 1e6, stage, 100 * eps, q / 1e6, el);
+      char left[32] = "";
+      if (std::strcmp(stage, "shearing") == 0) {
+        if (shear_started < 0) shear_started = el;
+        if (eps > 1e-3)
+          std::snprintf(left, sizeof left, "  left ~%.0f s",
+                        (el - shear_started) * std::max(pr.max_axial_strain - eps, 0.0) / eps);
+      }
+      std::fprintf(stderr, "\r  sigma_3 %.2f MPa  %-13s eps_1 %5.2f %%  q %7.3f MPa  %6.1f s%s   ",
+                   sigma_3 / 1e6, stage, 100 * eps, q / 1e6, el, left);
       std::fflush(stderr);
     };
 

@@ -36,6 +36,7 @@ struct Specimen {
   double mean_overlap_ratio = 0.0;    // mean overlap / smaller radius over touching pairs
   double d50 = 0.0;                   // m, mass-median diameter
   long steps = 0;                     // DEM steps the generation took
+  double wall_seconds = 0.0;          // wall time of the generation
   std::vector<std::string> warnings;
 };
 

@@ -4,6 +4,7 @@
 // or once the peak is found and passed.
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -72,7 +73,16 @@ struct TriaxialResult {
 // A generated, equilibrated specimen before bonds and consolidation; reusable by every test
 // whose scene differs only in parameters that do not change the packing.
 struct Specimen;
-std::shared_ptr<const Specimen> generate_specimen(const Scene& scene);
+// Progress of a generation, reported between blocks of steps.
+struct GenerationStatus {
+  std::string phase;  // "growth k/20", "settle", "rearrange"
+  long steps = 0;     // DEM steps so far
+  long rebuilds = 0;  // neighbour-list rebuilds so far
+  double unbalanced_force_ratio = 0.0;
+};
+using GenerationProgress = std::function<void(const GenerationStatus&)>;
+std::shared_ptr<const Specimen> generate_specimen(const Scene& scene,
+                                                  const GenerationProgress& progress = {});
 // The key under which a specimen can be reused (grading, fidelity, porosity, mu_gen, seed...).
 std::string specimen_key(const Scene& scene);
 
