@@ -13,6 +13,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "demcal/dem/neighbor_search.hpp"
 #include "demcal/io/atomic_file.hpp"
 #include "demcal/io/diagnostics.hpp"
 
@@ -84,17 +85,6 @@ void write_packing(const std::string& path, const Packing& p) {
 
 namespace {
 
-// Spreads the low 21 bits of v to every third bit.
-std::uint64_t spread3(std::uint64_t v) {
-  v &= 0x1fffff;
-  v = (v | v << 32) & 0x1f00000000ffffULL;
-  v = (v | v << 16) & 0x1f0000ff0000ffULL;
-  v = (v | v << 8) & 0x100f00f00f00f00fULL;
-  v = (v | v << 4) & 0x10c30c30c30c30c3ULL;
-  v = (v | v << 2) & 0x1249249249249249ULL;
-  return v;
-}
-
 LinearLaw wall_law(const SceneParams& q) {
   LinearLaw w;
   w.direct_stiffness = true;
@@ -146,21 +136,7 @@ void update_areas(World& w) {
 }  // namespace
 
 void morton_sort(Packing& p) {
-  const double lo[3] = {p.box[0], p.box[2], p.box[4]};
-  const double ext = std::max({p.box[1] - p.box[0], p.box[3] - p.box[2], p.box[5] - p.box[4]});
-  std::vector<std::uint64_t> key(p.size());
-  for (std::size_t b = 0; b < p.size(); ++b) {
-    std::uint64_t code = 0;
-    for (int a = 0; a < 3; ++a) {
-      const double u = std::clamp((p.pos[b][a] - lo[a]) / ext, 0.0, 1.0);
-      code |= spread3(static_cast<std::uint64_t>(u * 2097151.0)) << a;
-    }
-    key[b] = code;
-  }
-  std::vector<std::size_t> order(p.size());
-  std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(),
-                   [&](std::size_t a, std::size_t b) { return key[a] < key[b]; });
+  const std::vector<std::size_t> order = dem::morton_order(p.pos);
   Packing s = p;
   for (std::size_t k = 0; k < order.size(); ++k) {
     s.pos[k] = p.pos[order[k]];

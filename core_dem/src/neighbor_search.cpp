@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 
 namespace demcal::dem {
 
@@ -117,6 +118,43 @@ void NeighborSearch::find_pairs(const std::vector<Vec3>& pos, const std::vector<
   pairs.reserve(total);
   for (const auto& v : thread_pairs_) pairs.insert(pairs.end(), v.begin(), v.end());
   std::sort(pairs.begin(), pairs.end());
+}
+
+namespace {
+// Spreads the low 21 bits of v to every third bit.
+std::uint64_t spread3(std::uint64_t v) {
+  v &= 0x1fffff;
+  v = (v | v << 32) & 0x1f00000000ffffULL;
+  v = (v | v << 16) & 0x1f0000ff0000ffULL;
+  v = (v | v << 8) & 0x100f00f00f00f00fULL;
+  v = (v | v << 4) & 0x10c30c30c30c30c3ULL;
+  v = (v | v << 2) & 0x1249249249249249ULL;
+  return v;
+}
+}  // namespace
+
+std::vector<std::size_t> morton_order(const std::vector<Vec3>& pos) {
+  std::vector<std::size_t> order(pos.size());
+  std::iota(order.begin(), order.end(), 0);
+  if (pos.empty()) return order;
+  Vec3 lo = pos[0], hi = pos[0];
+  for (const Vec3& x : pos) {
+    lo = {std::min(lo.x, x.x), std::min(lo.y, x.y), std::min(lo.z, x.z)};
+    hi = {std::max(hi.x, x.x), std::max(hi.y, x.y), std::max(hi.z, x.z)};
+  }
+  const double ext = std::max({hi.x - lo.x, hi.y - lo.y, hi.z - lo.z, 1e-300});
+  std::vector<std::uint64_t> key(pos.size());
+  for (std::size_t b = 0; b < pos.size(); ++b) {
+    const double u[3] = {(pos[b].x - lo.x) / ext, (pos[b].y - lo.y) / ext,
+                         (pos[b].z - lo.z) / ext};
+    std::uint64_t code = 0;
+    for (int a = 0; a < 3; ++a)
+      code |= spread3(static_cast<std::uint64_t>(std::clamp(u[a], 0.0, 1.0) * 2097151.0)) << a;
+    key[b] = code;
+  }
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return key[a] < key[b]; });
+  return order;
 }
 
 std::vector<std::uint64_t> brute_force_pairs(const std::vector<Vec3>& pos,

@@ -8,6 +8,7 @@
 #include <random>
 #include <sstream>
 
+#include "demcal/dem/neighbor_search.hpp"
 #include "demcal/dem/world.hpp"
 #include "demcal/exp/gravel_clump.hpp"
 #include "demcal/exp/triaxial.hpp"
@@ -17,6 +18,8 @@ namespace demcal::exp {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
+// Particle count above which a specimen is stored in Morton order (see generate_specimen).
+constexpr std::size_t kMortonSortAbove = 50000;
 double ball_volume(double d) {
   return kPi / 6.0 * d * d * d;
 }
@@ -190,28 +193,50 @@ std::shared_ptr<const Specimen> generate_specimen(const Scene& scene,
   std::mt19937_64 orient_rng(seed ^ 0xC13D5A7F00D5EEDull);
   std::normal_distribution<double> gauss(0.0, 1.0);
   const double d_matrix = *std::min_element(diam.begin(), diam.end());
+  std::vector<dem::Vec3> centre(diam.size());
+  std::vector<dem::Quat> orient(diam.size());
   for (std::size_t p = 0; p < diam.size(); ++p) {
-    const double d = diam[p];
-    const double r = 0.5 * d;
-    const double rr = s0 * r;
+    const double rr = s0 * 0.5 * diam[p];
     const double reach = std::max(R - rr, 0.0);
     double x, y;
     do {
       x = (2 * u(rng) - 1) * reach;
       y = (2 * u(rng) - 1) * reach;
     } while (x * x + y * y > reach * reach);
-    const double z = rr + (H - 2 * rr) * u(rng);
-    if (shaped && d > d_matrix * (1.0 + 1e-9)) {
+    centre[p] = {x, y, rr + (H - 2 * rr) * u(rng)};
+    if (shaped && diam[p] > d_matrix * (1.0 + 1e-9))
       // Uniform random orientation: a normalised 4-d Gaussian (Marsaglia 1972).
-      const dem::Quat q = dem::normalized(
+      orient[p] = dem::normalized(
           dem::Quat{gauss(orient_rng), gauss(orient_rng), gauss(orient_rng), gauss(orient_rng)});
+  }
+  // Large specimens: store the particles along a Morton curve, so that neighbours are near in
+  // memory for the whole generation and test (the full level's 197k balls in placement order
+  // scatter every neighbour look-up over ~40 MB). Smaller specimens fit the caches in any
+  // order and keep the placement order, so their packings are unchanged.
+  if (diam.size() > kMortonSortAbove) {
+    const std::vector<std::size_t> order = dem::morton_order(centre);
+    std::vector<double> d2(diam.size());
+    std::vector<dem::Vec3> c2(diam.size());
+    std::vector<dem::Quat> q2(diam.size());
+    for (std::size_t k = 0; k < order.size(); ++k) {
+      d2[k] = diam[order[k]];
+      c2[k] = centre[order[k]];
+      q2[k] = orient[order[k]];
+    }
+    diam.swap(d2);
+    centre.swap(c2);
+    orient.swap(q2);
+  }
+  for (std::size_t p = 0; p < diam.size(); ++p) {
+    const double d = diam[p];
+    if (shaped && d > d_matrix * (1.0 + 1e-9)) {
       const double v = ball_volume(d);
       const std::size_t k = w.add_clump(scaled_shape(tmpl, v), scaled_props(tmpl, v),
-                                        scene.materials.density, {x, y, z}, q);
+                                        scene.materials.density, centre[p], orient[p]);
       w.set_clump_scale(k, s0);
       clump_of[p] = static_cast<long>(k);
     } else {
-      w.bodies.add_sphere({x, y, z}, rr, scene.materials.density);
+      w.bodies.add_sphere(centre[p], s0 * 0.5 * d, scene.materials.density);
     }
   }
   // Ball index of each particle that is a ball (bodies are added in particle order).

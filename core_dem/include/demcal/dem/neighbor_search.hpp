@@ -39,6 +39,12 @@ class NeighborSearch {
 std::vector<std::uint64_t> brute_force_pairs(const std::vector<Vec3>& pos,
                                              const std::vector<double>& radius, double skin);
 
+// The permutation that orders points along a Morton (Z-order) curve over their bounding cube
+// (21 bits per axis; equal keys keep the input order): order[k] is the input index of the k-th
+// point. Bodies stored in this order are near their neighbours in memory, which the
+// neighbour search and the contact loop of a large scene read through indices.
+std::vector<std::size_t> morton_order(const std::vector<Vec3>& pos);
+
 inline std::uint64_t pair_key(std::uint32_t i, std::uint32_t j) {
   return (static_cast<std::uint64_t>(i) << 32) | j;
 }
