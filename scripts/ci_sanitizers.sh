@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The CI's sanitizer job (issue 9): builds the unit tests with the `asan` preset (ASan + UBSan)
-# and runs them once more. Long DEM and calibration tests are left out (SLOW below): the
+# and runs them once more (at -O1 -g1: 513 s build and 182 s tests on 2 cores at load ~3.5,
+# against 1415 s and 61 s at -O2 -g; 132 tests). Long DEM and calibration tests are left out (SLOW below): the
 # sanitizers look for memory and undefined-behaviour errors, which the short tests reach in
 # the same code. Any report fails the job (halt_on_error).
 set -euo pipefail
