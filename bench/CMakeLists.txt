@@ -1,5 +1,6 @@
 # Benchmark programs: dem_bench (the engine on the peers' scene) and its smoke test;
-# ensemble_bench (the executor on a mini-ensemble of triaxial tests).
+# ensemble_bench (the executor on a mini-ensemble of triaxial tests); stability_map and
+# fidelity_study (reports/stability, the fidelity study of issue 7).
 # bench/peers/run_peers.sh drives dem_bench side by side with LAMMPS and LIGGGHTS.
 add_executable(dem_bench dem_bench.cpp bench_scene.cpp)
 target_link_libraries(dem_bench PRIVATE demcal_core_dem demcal_io demcal_warnings)
@@ -33,8 +34,16 @@ if(DEMCAL_BUILD_TESTS)
     ENVIRONMENT OMP_NUM_THREADS=1)
 endif()
 
+# fidelity_study: run time against error of the fidelity levels and numerical settings
+# (configs/studies/fidelity.yaml; issue 7). Its study file and arithmetic are in
+# experiments/ (demcal/exp/fidelity/), unit-tested by tests/experiments/test_fidelity.cpp.
+add_executable(fidelity_study fidelity_study.cpp)
+target_link_libraries(fidelity_study PRIVATE demcal_experiments demcal_core_dem demcal_io demcal_warnings)
+target_compile_features(fidelity_study PRIVATE cxx_std_20)
+
 # log_bench: the cost of the calibration log's per-evaluation atomic rewrite (issue 9).
 if(TARGET demcal_calibrate)
   add_executable(log_bench log_bench.cpp)
   target_link_libraries(log_bench PRIVATE demcal_calibrate demcal_warnings)
 endif()
+

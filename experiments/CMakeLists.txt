@@ -2,6 +2,8 @@
 add_library(demcal_experiments
   src/contact_law_config.cpp
   src/gravel_clump.cpp
+  src/fidelity/study.cpp
+  src/fidelity/tally.cpp
   src/sensitivity/influence.cpp
   src/sensitivity/morris.cpp
   src/sensitivity/study.cpp

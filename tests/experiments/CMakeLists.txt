@@ -73,3 +73,6 @@ if(DEMCAL_MPI)
   set_tests_properties(sensitivity_mpi_np2 PROPERTIES LABELS mpi TIMEOUT 300
                        ENVIRONMENT "${DEMCAL_MPIRUN_ENV}")
 endif()
+
+# The fidelity study without DEM: study file, runs.csv, means, spreads, errors, Pareto front.
+demcal_add_test(NAME test_fidelity SOURCES test_fidelity.cpp LIBS demcal_experiments)
