@@ -63,8 +63,8 @@ std::string fmt(const char* f, double v) {
 
 // The records of one setting: per seed one specimen, then every (seed, pressure) run, both
 // phases spread over `threads` with one engine thread per run (no oversubscription).
-std::vector<RunRecord> run_setting(const Study& st, const Setting& set, int threads,
-                                   int* done, int total) {
+std::vector<RunRecord> run_setting(const Study& st, const Setting& set, int threads, int* done,
+                                   int total) {
   const auto t0 = Clock::now();
   const std::size_t ns = set.seeds.size(), np = st.pressures.size();
   std::vector<exp::Scene> scenes;
@@ -133,10 +133,11 @@ std::vector<RunRecord> run_setting(const Study& st, const Setting& set, int thre
     {
       ++*done;
       if (r.ok)
-        std::printf("  [%d/%d] %s %s seed %ld sigma_3 %.2f MPa: q_f %.3f MPa, G %.0f MPa, %ld "
-                    "balls, %ld steps, %.1f s\n",
-                    *done, total, set.level.c_str(), set.label.c_str(), r.seed, r.sigma_3 / 1e6,
-                    r.q_f / 1e6, r.G / 1e6, r.balls, r.steps, r.wall_s);
+        std::printf(
+            "  [%d/%d] %s %s seed %ld sigma_3 %.2f MPa: q_f %.3f MPa, G %.0f MPa, %ld "
+            "balls, %ld steps, %.1f s\n",
+            *done, total, set.level.c_str(), set.label.c_str(), r.seed, r.sigma_3 / 1e6,
+            r.q_f / 1e6, r.G / 1e6, r.balls, r.steps, r.wall_s);
       else
         std::printf("  [%d/%d] %s %s seed %ld sigma_3 %.2f MPa: FAILED: %s\n", *done, total,
                     set.level.c_str(), set.label.c_str(), r.seed, r.sigma_3 / 1e6,
@@ -176,9 +177,9 @@ std::string fidelity_csv(const std::vector<Row>& rows, const std::vector<std::st
       << g(r.s.span_s) << ',' << g(e.speedup) << ',' << g(e.q_f_pct) << ',' << g(e.sd_q_f_pct)
       << ',' << g(e.ref_sd_q_f_pct) << ',' << g(e.phi_deg) << ',' << g(e.sd_phi_deg) << ','
       << g(e.ref_sd_phi_deg) << ',' << g(e.c_kPa) << ',' << g(e.sd_c_kPa) << ','
-      << g(e.ref_sd_c_kPa) << ',' << g(e.G_pct) << ',' << g(e.sd_G_pct) << ','
-      << g(e.ref_sd_G_pct) << ',' << g(r.s.phi_deg.mean) << ',' << g(r.s.c_kPa.mean) << ','
-      << r.s.runs << ',' << r.s.failed << ',' << (r.pareto ? 1 : 0) << "\n";
+      << g(e.ref_sd_c_kPa) << ',' << g(e.G_pct) << ',' << g(e.sd_G_pct) << ',' << g(e.ref_sd_G_pct)
+      << ',' << g(r.s.phi_deg.mean) << ',' << g(r.s.c_kPa.mean) << ',' << r.s.runs << ','
+      << r.s.failed << ',' << (r.pareto ? 1 : 0) << "\n";
   }
   return o.str();
 }
@@ -199,9 +200,9 @@ std::string readme(const Study& st, const std::vector<Row>& rows, const Row* ref
     << " thread(s).\n\n";
   if (ref)
     m << "Reference: `" << ref->s.level << "` (" << ref->s.setting << "), seeds "
-      << seeds_text(ref->s.seeds) << " (" << ref_source << "); phi " << fmt("%.2f", ref->s.phi_deg.mean)
-      << " deg, c " << fmt("%.1f", ref->s.c_kPa.mean) << " kPa, " << fmt("%.1f", ref->s.wall_s.mean)
-      << " s per set.\n\n";
+      << seeds_text(ref->s.seeds) << " (" << ref_source << "); phi "
+      << fmt("%.2f", ref->s.phi_deg.mean) << " deg, c " << fmt("%.1f", ref->s.c_kPa.mean)
+      << " kPa, " << fmt("%.1f", ref->s.wall_s.mean) << " s per set.\n\n";
   else
     m << "No reference (run with --skip-reference and no --reference-csv): errors are nan.\n\n";
   m << "How to read it:\n\n"
@@ -211,7 +212,8 @@ std::string readme(const Study& st, const std::vector<Row>& rows, const Row* ref
        "divided by its seeds, with runs "
     << threads << " at a time. The machine is shared, so times carry its load.\n"
     << "- **errors**: against the reference's means over its seeds. q_f and G: the mean over "
-       "the pressures (where both have a value) of |x - x_ref| / x_ref; phi and c (Mohr-Coulomb fit through each seed's "
+       "the pressures (where both have a value) of |x - x_ref| / x_ref; phi and c (Mohr-Coulomb "
+       "fit through each seed's "
        "failure points): |mean - mean_ref|. G is the mean of a run's loop moduli.\n"
     << "- **± sd**: the setting's seed-to-seed standard deviation in the error's unit (for q_f "
        "and G: sd / x_ref, averaged over the pressures); an error below about that spread is "
@@ -227,15 +229,15 @@ std::string readme(const Study& st, const std::vector<Row>& rows, const Row* ref
       m << "| " << r.s.level << " | **" << r.s.setting << "** (reference) | "
         << seeds_text(r.s.seeds) << " | " << fmt("%.0f", r.s.balls) << " | "
         << pm("%.1f", r.s.wall_s.mean, r.s.wall_s.sd) << " | 1 | 0 ± "
-        << fmt("%.2f", e.ref_sd_q_f_pct) << " | 0 ± " << fmt("%.2f", e.ref_sd_phi_deg)
-        << " | 0 ± " << fmt("%.1f", e.ref_sd_c_kPa) << " | 0 ± " << fmt("%.1f", e.ref_sd_G_pct)
-        << " | " << (r.pareto ? "yes" : "") << " | " << r.s.failed << " |\n";
+        << fmt("%.2f", e.ref_sd_q_f_pct) << " | 0 ± " << fmt("%.2f", e.ref_sd_phi_deg) << " | 0 ± "
+        << fmt("%.1f", e.ref_sd_c_kPa) << " | 0 ± " << fmt("%.1f", e.ref_sd_G_pct) << " | "
+        << (r.pareto ? "yes" : "") << " | " << r.s.failed << " |\n";
     else
       m << "| " << r.s.level << " | " << r.s.setting << " | " << seeds_text(r.s.seeds) << " | "
         << fmt("%.0f", r.s.balls) << " | " << pm("%.1f", r.s.wall_s.mean, r.s.wall_s.sd) << " | "
         << fmt("%.1f", e.speedup) << " | " << pm("%.2f", e.q_f_pct, e.sd_q_f_pct) << " | "
-        << pm("%.2f", e.phi_deg, e.sd_phi_deg) << " | " << pm("%.1f", e.c_kPa, e.sd_c_kPa)
-        << " | " << pm("%.1f", e.G_pct, e.sd_G_pct) << " | " << (r.pareto ? "yes" : "") << " | "
+        << pm("%.2f", e.phi_deg, e.sd_phi_deg) << " | " << pm("%.1f", e.c_kPa, e.sd_c_kPa) << " | "
+        << pm("%.1f", e.G_pct, e.sd_G_pct) << " | " << (r.pareto ? "yes" : "") << " | "
         << r.s.failed << " |\n";
   }
   m << "\nThe values behind the errors (mean ± sd over seeds):\n\n| level | setting |";
@@ -298,8 +300,9 @@ int main(int argc, char** argv) {
   if (study_file.empty()) return usage("--study is required");
   if (out_dir.empty()) return usage("--out is required");
   if (only_reference && (skip_reference || !reference_csv.empty()))
-    return usage("--only-reference runs the reference; it cannot be combined with "
-                 "--skip-reference or --reference-csv");
+    return usage(
+        "--only-reference runs the reference; it cannot be combined with "
+        "--skip-reference or --reference-csv");
   const std::string version = io::version_line("fidelity_study");
   std::cout << version << std::endl;
   const io::Provenance prov = io::make_provenance("fidelity_study", argc, argv);
@@ -385,8 +388,7 @@ int main(int argc, char** argv) {
   const std::vector<bool> front = pareto_front(time, err);
   for (std::size_t k = 0; k < rows.size(); ++k) rows[k].pareto = front[k];
 
-  const std::string ref_source =
-      !reference_csv.empty() ? "runs from " + reference_csv : "run here";
+  const std::string ref_source = !reference_csv.empty() ? "runs from " + reference_csv : "run here";
   std::vector<std::string> comments{
       "fidelity study " + st.name + " (" + st.file + "), scene " + st.scene_file,
       "reference: " + ref.level + " (" + ref.label + "), seeds " + seeds_text(ref.seeds) + ", " +
@@ -405,19 +407,20 @@ int main(int argc, char** argv) {
     const Row* ref_row = nullptr;
     for (const Row& r : rows)
       if (r.reference) ref_row = &r;
-    io::write_text_atomic(out_dir + "/README.md",
-                          readme(st, rows, ref_row, ref_source, prov.command_line, version,
-                                 seconds, threads));
+    io::write_text_atomic(
+        out_dir + "/README.md",
+        readme(st, rows, ref_row, ref_source, prov.command_line, version, seconds, threads));
   } catch (const std::exception& e) {
     std::cerr << "fidelity_study: cannot write the results: " << e.what() << "\n";
     return io::kExitIoError;
   }
-  std::printf("%d run(s) in %.1f s, %d failed; wrote %s/{runs.csv,fidelity.csv,README.md}\n",
-              total, seconds, failed, out_dir.c_str());
+  std::printf("%d run(s) in %.1f s, %d failed; wrote %s/{runs.csv,fidelity.csv,README.md}\n", total,
+              seconds, failed, out_dir.c_str());
   for (const Row& r : rows)
-    std::printf("  %-8s %-16s %8.1f s/set  err q_f %6.2f %%  phi %5.2f deg  c %6.1f kPa  G "
-                "%6.1f %%%s\n",
-                r.s.level.c_str(), r.s.setting.c_str(), r.s.wall_s.mean, r.e.q_f_pct,
-                r.e.phi_deg, r.e.c_kPa, r.e.G_pct, r.pareto ? "  pareto" : "");
+    std::printf(
+        "  %-8s %-16s %8.1f s/set  err q_f %6.2f %%  phi %5.2f deg  c %6.1f kPa  G "
+        "%6.1f %%%s\n",
+        r.s.level.c_str(), r.s.setting.c_str(), r.s.wall_s.mean, r.e.q_f_pct, r.e.phi_deg,
+        r.e.c_kPa, r.e.G_pct, r.pareto ? "  pareto" : "");
   return io::kExitOk;
 }

@@ -276,6 +276,7 @@ def fidelity_chart(rows, caption_line, title=""):
         err_*     one or more error columns against the reference level, named with their
                   unit: err_q_f_pct, err_phi_deg, err_c_kPa, err_G_pct, ...
         pareto    1 if the row is on the time/error Pareto front, else 0
+        sd_*      optional: the seed-to-seed sd of err_* in its unit, drawn as an error bar
     Lines starting with '#' are comments: name the reference level and the command there; the
     comments "# git: REV" and "# seeds: 1 2" fill the caption line (report.fidelity_page)."""
     errors = [k for k in rows if k.startswith("err_")]
@@ -291,6 +292,10 @@ def fidelity_chart(rows, caption_line, title=""):
     settings = list(rows.get("setting", [""] * len(levels)))
     for ax, col in zip(axes, errors):
         err = np.asarray(rows[col], dtype=float)
+        sd_col = "sd_" + col[4:]
+        if sd_col in rows and not isinstance(rows[sd_col], list):
+            ax.errorbar(wall, err, yerr=np.asarray(rows[sd_col], dtype=float), fmt="none",
+                        ecolor="0.75", elinewidth=0.8, capsize=2, label="seed sd")
         ax.plot(wall[~pareto], err[~pareto], "o", color="0.6", label="dominated")
         ax.plot(wall[pareto], err[pareto], "o", color="C0", label="Pareto front")
         order = np.argsort(wall[pareto])

@@ -92,8 +92,7 @@ TEST(FidelityStudy, BadFieldsAreNamedByTheirPath) {
   EXPECT_NE(m.find("settings[1].set.numerics.timestep_safety: must be in (0, 1], got 1.2"),
             std::string::npos)
       << m;
-  EXPECT_NE(m.find("settings[2].set.protocol.inertial_numbr: unknown key"), std::string::npos)
-      << m;
+  EXPECT_NE(m.find("settings[2].set.protocol.inertial_numbr: unknown key"), std::string::npos) << m;
   EXPECT_NE(m.find("settings[3].set.numerics.seed: is set by the study"), std::string::npos) << m;
   EXPECT_NE(m.find("settings[4].level: must be one of"), std::string::npos) << m;
   EXPECT_NE(m.find("settings[4].colour: unknown key"), std::string::npos) << m;
@@ -110,8 +109,8 @@ TEST(FidelityStudy, ExactlyOneReferenceAndTwoPressures) {
   EXPECT_NE(one.find("confining_pressures: phi and c need at least two pressures, got 1"),
             std::string::npos)
       << one;
-  const std::string twice = load_error(write_study(
-      "twice.yaml", "settings:\n  - reference: true\n  - level: ci\n  - level: ci\n"));
+  const std::string twice = load_error(
+      write_study("twice.yaml", "settings:\n  - reference: true\n  - level: ci\n  - level: ci\n"));
   EXPECT_NE(twice.find("settings[2].label: \"default\" is used twice at level ci"),
             std::string::npos)
       << twice;
@@ -190,9 +189,9 @@ TEST(FidelityTally, SummaryAndErrorsAgainstHandValues) {
   EXPECT_NEAR(e.phi_deg, 0.0, 1e-9);
   EXPECT_NEAR(e.c_kPa, 5.0, 1e-7);
   EXPECT_NEAR(e.sd_c_kPa, std::sqrt(50.0), 1e-7);
-  EXPECT_NEAR(e.G_pct, 10.0, 1e-12);                         // 110 against 100 MPa
-  EXPECT_NEAR(e.sd_G_pct, 10.0 * std::sqrt(2.0), 1e-12);     // sd(100, 120) / 100 MPa
-  EXPECT_DOUBLE_EQ(e.speedup, 1.0);                          // 7 s against 7 s
+  EXPECT_NEAR(e.G_pct, 10.0, 1e-12);                      // 110 against 100 MPa
+  EXPECT_NEAR(e.sd_G_pct, 10.0 * std::sqrt(2.0), 1e-12);  // sd(100, 120) / 100 MPa
+  EXPECT_DOUBLE_EQ(e.speedup, 1.0);                       // 7 s against 7 s
 
   // A failed run: its q_f and G are not values; its seed's phi and c need two failure points.
   runs[2].ok = false;
@@ -205,8 +204,8 @@ TEST(FidelityTally, SummaryAndErrorsAgainstHandValues) {
   // G at 0.2 MPa missing on one side: that pressure is left out of the G error.
   runs[4].G = kNaN;
   runs[6].G = kNaN;
-  const Errors g = compare(summarize(runs, "s", "ci", {1, 2}, p),
-                           summarize(runs, "ref", "ci", {1, 2}, p));
+  const Errors g =
+      compare(summarize(runs, "s", "ci", {1, 2}, p), summarize(runs, "ref", "ci", {1, 2}, p));
   EXPECT_NEAR(g.G_pct, 10.0, 1e-12);  // 0.8 MPa alone: 110 against 100 MPa
 }
 
@@ -275,4 +274,18 @@ TEST(FidelityTally, ParetoFrontByHandAndAgainstTheSweep) {
     }
     ASSERT_EQ(pareto_front(tt, ee), sweep_front(tt, ee)) << "trial " << trial;
   }
+}
+
+TEST(FidelityStudy, TheShippedStudyParses) {
+  // configs/studies/fidelity.yaml: the standard reference over seeds 1 2, the others over
+  // 1 2 3, every setting's scene built (load_study builds them).
+  const Study st = load_study(std::string(DEMCAL_SOURCE_DIR) + "/configs/studies/fidelity.yaml");
+  const Setting& ref = st.settings[st.reference];
+  EXPECT_EQ(ref.level, "standard");
+  EXPECT_EQ(ref.seeds, (std::vector<long>{1, 2}));
+  for (const Setting& s : st.settings)
+    if (!s.reference) {
+      EXPECT_EQ(s.seeds, (std::vector<long>{1, 2, 3})) << s.label;
+    }
+  EXPECT_EQ(st.pressures, (std::vector<double>{0.2e6, 0.8e6, 1.6e6}));
 }

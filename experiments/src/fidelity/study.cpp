@@ -90,8 +90,7 @@ Study load_study(const std::string& file) {
   st.file = file;
   st.name = root.string("name");
   const std::string scene = root.string("scene");
-  st.scene_file =
-      (std::filesystem::path(file).parent_path() / scene).lexically_normal().string();
+  st.scene_file = (std::filesystem::path(file).parent_path() / scene).lexically_normal().string();
   const bool scene_found = !scene.empty() && std::filesystem::exists(st.scene_file);
   if (!scene.empty() && !scene_found)
     diag.error(root.path_of("scene"),
@@ -100,9 +99,9 @@ Study load_study(const std::string& file) {
     st.pressures =
         root.quantity_list("confining_pressures", io::Dim::Pressure, io::Range::positive());
     if (st.pressures.size() < 2)
-      diag.error(root.path_of("confining_pressures"),
-                 "phi and c need at least two pressures, got " +
-                     std::to_string(st.pressures.size()));
+      diag.error(
+          root.path_of("confining_pressures"),
+          "phi and c need at least two pressures, got " + std::to_string(st.pressures.size()));
   }
   st.cycles = root.boolean_or("cycles", true);
   st.seeds = seed_list(root, "seeds");
@@ -123,19 +122,21 @@ Study load_study(const std::string& file) {
       diag.error(s.path_of("label"), "\"" + set.label + "\" is used twice at level " + set.level +
                                          " (each setting needs its own label)");
     if (set.label.find_first_of(",\"\n") != std::string::npos)
-      diag.error(s.path_of("label"), "must not contain a comma, a quote or a line break, got \"" +
-                                         set.label + "\"");
+      diag.error(s.path_of("label"),
+                 "must not contain a comma, a quote or a line break, got \"" + set.label + "\"");
     set.seeds = s.has("seeds") ? seed_list(s, "seeds") : st.seeds;
     if (auto over = s.optional_child("set")) {
       over->accept_any_keys();
       if (!over->raw().IsMap())
-        diag.error(s.path_of("set"), "a map of scene paths to values is needed, e.g. "
-                                     "{numerics.timestep_safety: 0.4}");
+        diag.error(s.path_of("set"),
+                   "a map of scene paths to values is needed, e.g. "
+                   "{numerics.timestep_safety: 0.4}");
       else
         for (const std::string& path : over->keys()) {
           if (std::find(kOwnedPaths.begin(), kOwnedPaths.end(), path) != kOwnedPaths.end()) {
-            diag.error(over->path_of(path), "is set by the study (level, seeds, --threads), not "
-                                            "by set:");
+            diag.error(over->path_of(path),
+                       "is set by the study (level, seeds, --threads), not "
+                       "by set:");
             continue;
           }
           set.overrides[path] = over->string(path);
@@ -146,9 +147,8 @@ Study load_study(const std::string& file) {
     parsed.push_back(diag.problems().size() == problems_before);
   }
   if (settings.size() > 0 && references.size() != 1)
-    diag.error(root.path_of("settings"),
-               "exactly one setting must have reference: true, got " +
-                   std::to_string(references.size()));
+    diag.error(root.path_of("settings"), "exactly one setting must have reference: true, got " +
+                                             std::to_string(references.size()));
   if (!references.empty()) st.reference = references.front();
   root.finish();
 

@@ -63,7 +63,9 @@ double number(const std::string& s) {
   return v;
 }
 
-bool same_pressure(double a, double b) { return std::abs(a - b) <= 1e-9 * std::abs(b); }
+bool same_pressure(double a, double b) {
+  return std::abs(a - b) <= 1e-9 * std::abs(b);
+}
 
 }  // namespace
 
@@ -73,8 +75,8 @@ std::string runs_csv(const std::vector<RunRecord>& runs) {
   o << kHeader << "\n";
   for (const RunRecord& r : runs)
     o << r.setting << ',' << r.level << ',' << r.seed << ',' << r.sigma_3 << ',' << (r.ok ? 1 : 0)
-      << ',' << r.q_f << ',' << r.eps_1_f << ',' << r.sigma_3_f << ',' << r.sigma_1_f << ','
-      << r.G << ',' << r.loops << ',' << r.steps << ',' << r.balls << ',' << r.generation_s << ','
+      << ',' << r.q_f << ',' << r.eps_1_f << ',' << r.sigma_3_f << ',' << r.sigma_1_f << ',' << r.G
+      << ',' << r.loops << ',' << r.steps << ',' << r.balls << ',' << r.generation_s << ','
       << r.wall_s << ',' << r.start_s << ',' << r.end_s << ',' << quoted(r.failure) << "\n";
   return o.str();
 }

@@ -23,8 +23,8 @@ struct Setting {
 
 struct Study {
   std::string name;
-  std::string file;        // the study YAML
-  std::string scene_file;  // resolved (relative to the study file)
+  std::string file;                                    // the study YAML
+  std::string scene_file;                              // resolved (relative to the study file)
   std::vector<double> pressures{0.2e6, 0.8e6, 1.6e6};  // Pa
   bool cycles = true;                                  // unload-reload loops, for G
   std::vector<long> seeds;

@@ -15,15 +15,15 @@ struct RunRecord {
   long seed = 0;
   double sigma_3 = 0;  // Pa, target
   bool ok = false;
-  double q_f = 0, eps_1_f = 0;        // Pa, -
+  double q_f = 0, eps_1_f = 0;          // Pa, -
   double sigma_3_f = 0, sigma_1_f = 0;  // Pa, at failure (the envelope's points)
-  double G = 0;                       // Pa, mean of the run's loop moduli; NaN without loops
-  int loops = 0;                      // loops with a finite positive G
+  double G = 0;                         // Pa, mean of the run's loop moduli; NaN without loops
+  int loops = 0;                        // loops with a finite positive G
   long steps = 0, balls = 0;
-  double generation_s = 0;  // wall time of the generation of the specimen this run used
-  double wall_s = 0;        // wall time of the run (TriaxialSummary::wall_seconds)
+  double generation_s = 0;        // wall time of the generation of the specimen this run used
+  double wall_s = 0;              // wall time of the run (TriaxialSummary::wall_seconds)
   double start_s = 0, end_s = 0;  // of the run, from the start of the setting's work
-  std::string failure;      // why it stopped, when !ok
+  std::string failure;            // why it stopped, when !ok
 };
 
 // runs.csv: a header and one line per record, doubles to 17 digits so a reread record is the
@@ -49,7 +49,7 @@ struct SettingSummary {
   std::vector<double> pressures;  // Pa
   std::vector<MeanSd> q_f, G;     // per pressure, Pa
   MeanSd phi_deg, c_kPa;
-  MeanSd wall_s;  // per set: generation + the runs' wall times, serial cost
+  MeanSd wall_s;      // per set: generation + the runs' wall times, serial cost
   double span_s = 0;  // elapsed wall time of all the setting's work / seeds (on --threads)
   double balls = 0;   // mean over runs
   int runs = 0, failed = 0;
