@@ -166,7 +166,8 @@ struct Row {
 std::string fidelity_csv(const std::vector<Row>& rows, const std::vector<std::string>& comments) {
   std::ostringstream o;
   for (const std::string& c : comments) o << "# " << c << "\n";
-  o << "level,setting,seeds,balls,wall_s,sd_wall_s,span_s,speedup,err_q_f_pct,sd_q_f_pct,"
+  o << "level,setting,seeds,balls,wall_s,sd_wall_s,generation_s,span_s,speedup,err_q_f_pct,sd_q_f_"
+       "pct,"
        "ref_sd_q_f_pct,err_phi_deg,sd_phi_deg,ref_sd_phi_deg,err_c_kPa,sd_c_kPa,ref_sd_c_kPa,"
        "err_G_pct,sd_G_pct,ref_sd_G_pct,phi_deg,c_kPa,runs,failed,pareto\n";
   for (const Row& r : rows) {
@@ -174,12 +175,12 @@ std::string fidelity_csv(const std::vector<Row>& rows, const std::vector<std::st
     auto g = [](double v) { return fmt("%.6g", v); };
     o << r.s.level << ',' << r.s.setting << ',' << seeds_text(r.s.seeds) << ','
       << fmt("%.0f", r.s.balls) << ',' << g(r.s.wall_s.mean) << ',' << g(r.s.wall_s.sd) << ','
-      << g(r.s.span_s) << ',' << g(e.speedup) << ',' << g(e.q_f_pct) << ',' << g(e.sd_q_f_pct)
-      << ',' << g(e.ref_sd_q_f_pct) << ',' << g(e.phi_deg) << ',' << g(e.sd_phi_deg) << ','
-      << g(e.ref_sd_phi_deg) << ',' << g(e.c_kPa) << ',' << g(e.sd_c_kPa) << ','
-      << g(e.ref_sd_c_kPa) << ',' << g(e.G_pct) << ',' << g(e.sd_G_pct) << ',' << g(e.ref_sd_G_pct)
-      << ',' << g(r.s.phi_deg.mean) << ',' << g(r.s.c_kPa.mean) << ',' << r.s.runs << ','
-      << r.s.failed << ',' << (r.pareto ? 1 : 0) << "\n";
+      << g(r.s.generation_s.mean) << ',' << g(r.s.span_s) << ',' << g(e.speedup) << ','
+      << g(e.q_f_pct) << ',' << g(e.sd_q_f_pct) << ',' << g(e.ref_sd_q_f_pct) << ',' << g(e.phi_deg)
+      << ',' << g(e.sd_phi_deg) << ',' << g(e.ref_sd_phi_deg) << ',' << g(e.c_kPa) << ','
+      << g(e.sd_c_kPa) << ',' << g(e.ref_sd_c_kPa) << ',' << g(e.G_pct) << ',' << g(e.sd_G_pct)
+      << ',' << g(e.ref_sd_G_pct) << ',' << g(r.s.phi_deg.mean) << ',' << g(r.s.c_kPa.mean) << ','
+      << r.s.runs << ',' << r.s.failed << ',' << (r.pareto ? 1 : 0) << "\n";
   }
   return o.str();
 }
@@ -208,7 +209,9 @@ std::string readme(const Study& st, const std::vector<Row>& rows, const Row* ref
   m << "How to read it:\n\n"
     << "- **time** (`wall_s`): one triaxial set (every pressure) of one seed, as its serial cost: "
        "the specimen's generation plus the wall time of each run, each run on one engine "
-       "thread; the mean over seeds. `span_s` is the elapsed time of the setting's work "
+       "thread; the mean over seeds. `generation_s` is the generation's part (a calibration "
+       "reuses the specimen across evaluations). `span_s` is the elapsed time of the setting's "
+       "work "
        "divided by its seeds, with runs "
     << threads << " at a time. The machine is shared, so times carry its load.\n"
     << "- **errors**: against the reference's means over its seeds. q_f and G: the mean over "

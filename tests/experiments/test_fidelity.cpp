@@ -175,6 +175,7 @@ TEST(FidelityTally, SummaryAndErrorsAgainstHandValues) {
   EXPECT_NEAR(s.c_kPa.sd, std::sqrt(50.0), 1e-7);  // (100, 110): sd = 10 / sqrt(2)
   EXPECT_DOUBLE_EQ(s.wall_s.mean, 7.0);
   EXPECT_DOUBLE_EQ(s.wall_s.sd, std::sqrt(2.0));
+  EXPECT_DOUBLE_EQ(s.generation_s.mean, 1.5);  // 1 s and 2 s
   EXPECT_DOUBLE_EQ(s.G[0].mean, 110e6);
   EXPECT_EQ(s.runs, 4);
   EXPECT_EQ(s.failed, 0);

@@ -159,7 +159,7 @@ SettingSummary summarize(const std::vector<RunRecord>& runs, const std::string& 
   s.pressures = pressures;
   const std::size_t np = pressures.size();
   std::vector<std::vector<double>> q(np), g(np);
-  std::vector<double> phi, c, wall;
+  std::vector<double> phi, c, wall, gen;
   double last_end = 0, balls = 0;
   for (long seed : seeds) {
     std::vector<double> s3, s1;
@@ -176,7 +176,10 @@ SettingSummary summarize(const std::vector<RunRecord>& runs, const std::string& 
         g[i].push_back(kNaN);
         continue;
       }
-      if (!any) seed_wall += r->generation_s;  // one specimen per seed
+      if (!any) {  // one specimen per seed
+        seed_wall += r->generation_s;
+        gen.push_back(r->generation_s);
+      }
       any = true;
       seed_wall += r->wall_s;
       last_end = std::max(last_end, r->end_s);
@@ -207,6 +210,7 @@ SettingSummary summarize(const std::vector<RunRecord>& runs, const std::string& 
   s.phi_deg = mean_sd(phi);
   s.c_kPa = mean_sd(c);
   s.wall_s = mean_sd(wall);
+  s.generation_s = mean_sd(gen);
   s.span_s = seeds.empty() ? kNaN : last_end / static_cast<double>(seeds.size());
   s.balls = s.runs > 0 ? balls / s.runs : kNaN;
   return s;

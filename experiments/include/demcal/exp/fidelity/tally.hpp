@@ -49,9 +49,10 @@ struct SettingSummary {
   std::vector<double> pressures;  // Pa
   std::vector<MeanSd> q_f, G;     // per pressure, Pa
   MeanSd phi_deg, c_kPa;
-  MeanSd wall_s;      // per set: generation + the runs' wall times, serial cost
-  double span_s = 0;  // elapsed wall time of all the setting's work / seeds (on --threads)
-  double balls = 0;   // mean over runs
+  MeanSd wall_s;        // per set: generation + the runs' wall times, serial cost
+  MeanSd generation_s;  // of it, the specimen's generation (a calibration reuses specimens)
+  double span_s = 0;    // elapsed wall time of all the setting's work / seeds (on --threads)
+  double balls = 0;     // mean over runs
   int runs = 0, failed = 0;
 };
 SettingSummary summarize(const std::vector<RunRecord>& runs, const std::string& setting,
