@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # The CI's sanitizer job (issue 9): builds the unit tests with the `asan` preset (ASan + UBSan)
-# and runs them once more (at -O1 -g1: 513 s build and 182 s tests on 2 cores at load ~3.5,
-# against 1415 s and 61 s at -O2 -g; 132 tests). Long DEM and calibration tests are left out (SLOW below): the
-# sanitizers look for memory and undefined-behaviour errors, which the short tests reach in
-# the same code. Any report fails the job (halt_on_error).
+# and runs them once more: 132 tests. At -O1 -g1 it took 513 s to build and 182 s to test on
+# 2 cores at load ~3.5; at -O2 -g, 1415 s (load 3-4, one mid-build source change) and 61 s.
+# Long DEM and calibration tests are left out (SLOW below): the sanitizers look for memory and
+# undefined-behaviour errors, which the short tests reach in the same code. Any report fails
+# the job (halt_on_error).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 TARGETS=(test_io test_core_dem test_analysis test_scene_validation test_triaxial test_calibrate
