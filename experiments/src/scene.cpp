@@ -94,6 +94,18 @@ Fidelity fidelity_level(const std::string& name) {
   throw io::ConfigError("unknown fidelity \"" + name + "\" (known: " + known + ")");
 }
 
+std::string study_scene_file(const io::ConfigNode& root, const std::string& study_file,
+                             io::Diagnostics& diag) {
+  const std::string scene = root.string("scene");
+  if (scene.empty()) return "";
+  const std::string path =
+      (std::filesystem::path(study_file).parent_path() / scene).lexically_normal().string();
+  if (!std::filesystem::exists(path))
+    diag.error(root.path_of("scene"),
+               "no scene file \"" + path + "\" (the path is relative to the study file)");
+  return path;
+}
+
 std::string default_config_root() {
   if (const char* env = std::getenv("DEMCAL_CONFIG_DIR")) return env;
 #ifdef DEMCAL_SOURCE_CONFIG_DIR

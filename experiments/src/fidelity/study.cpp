@@ -89,12 +89,8 @@ Study load_study(const std::string& file) {
   Study st;
   st.file = file;
   st.name = root.string("name");
-  const std::string scene = root.string("scene");
-  st.scene_file = (std::filesystem::path(file).parent_path() / scene).lexically_normal().string();
-  const bool scene_found = !scene.empty() && std::filesystem::exists(st.scene_file);
-  if (!scene.empty() && !scene_found)
-    diag.error(root.path_of("scene"),
-               "no scene file \"" + st.scene_file + "\" (the path is relative to the study file)");
+  st.scene_file = study_scene_file(root, file, diag);
+  const bool scene_found = !st.scene_file.empty() && std::filesystem::exists(st.scene_file);
   if (root.has("confining_pressures")) {
     st.pressures =
         root.quantity_list("confining_pressures", io::Dim::Pressure, io::Range::positive());

@@ -56,12 +56,7 @@ Study load_study(const std::string& file) {
   Study st;
   st.file = file;
   st.name = root.string("name");
-  const std::filesystem::path dir = std::filesystem::path(file).parent_path();
-  const std::string scene = root.string("scene");
-  st.scene_file = (dir / scene).lexically_normal().string();
-  if (!scene.empty() && !std::filesystem::exists(st.scene_file))
-    diag.error(root.path_of("scene"),
-               "no scene file \"" + st.scene_file + "\" (the path is relative to the study file)");
+  st.scene_file = study_scene_file(root, file, diag);
   st.fidelity = root.choice_or("fidelity", fidelity_names(), "ci");
   st.sigma_3 = root.quantity("sigma_3", io::Dim::Pressure, io::Range::positive());
   st.cycles = root.boolean_or("cycles", true);

@@ -12,6 +12,11 @@
 
 #include "demcal/dem/contact_law.hpp"
 
+namespace demcal::io {
+class ConfigNode;
+class Diagnostics;
+}  // namespace demcal::io
+
 namespace demcal::exp {
 
 // A grading curve: percent passing by mass against diameter, matrix lumped below a cut size.
@@ -110,6 +115,11 @@ Scene load_scene(const std::string& file, const std::map<std::string, std::strin
 // The fidelity levels shipped with demcal, by name (ci, fast, standard, high, full).
 Fidelity fidelity_level(const std::string& name);
 std::vector<std::string> fidelity_names();
+
+// The `scene:` entry of a study file (sensitivity, fidelity), resolved against the study file's
+// folder. A missing file is reported at that entry in diag; an empty entry gives "".
+std::string study_scene_file(const io::ConfigNode& study_root, const std::string& study_file,
+                             io::Diagnostics& diag);
 
 // configs/ of the source tree (DEMCAL_CONFIG_DIR env var overrides it).
 std::string default_config_root();
