@@ -7,7 +7,7 @@
 # the job (halt_on_error).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-TARGETS=(test_io test_core_dem test_analysis test_scene_validation test_triaxial test_calibrate
+TARGETS=(test_io test_core_dem test_analysis test_scene_validation test_triaxial test_calibrate test_fidelity
          triaxial dem analyze calibrate calibration_log_check)
 # Left out: whole triaxial tests and calibrations on the DEM (minutes under ASan), programs not
 # built here (sensitivity, dem_bench, the python report tests) and the placeholders of test
