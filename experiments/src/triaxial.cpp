@@ -292,6 +292,20 @@ TriaxialResult run_triaxial(const Scene& scene, const TriaxialRequest& req,
   } catch (const dem::DemError& e) {
     res.ok = false;
     res.failure = e.what();
+    // Say how far shearing got: a long run (the full level takes over an hour) that stops at
+    // 4 % strain should still tell the user its state then.
+    const TriaxialSeries& s = res.series;
+    if (!s.eps_1.empty()) {
+      double q_max = 0.0;
+      for (std::size_t k = 0; k < s.size(); ++k)
+        q_max = std::max(q_max, s.sigma_1[k] - s.sigma_3[k]);
+      std::ostringstream m;
+      m.precision(4);
+      m << " [shearing had reached eps_1 " << 100.0 * s.eps_1.back() << " %, q "
+        << (s.sigma_1.back() - s.sigma_3.back()) / 1e6 << " MPa, largest q " << q_max / 1e6
+        << " MPa]";
+      res.failure += m.str();
+    }
   }
   res.summary.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -5,6 +5,8 @@
 
 #include <cmath>
 #include <cstdio>
+#include <sstream>
+#include <string>
 
 #include "test_triaxial_helpers.hpp"
 
@@ -86,6 +88,25 @@ TEST(TriaxialServo, ConsolidationThatDoesNotConvergeStopsWithAClearMessage) {
         "bottom platen ", "cylinder ", "worst error ", "(tolerance 0.5 %)",
         "raise protocol.servo_gain (now 0.5) or protocol.consolidation_max_steps"})
     EXPECT_NE(m.find(part), std::string::npos) << "\"" << part << "\" not in: " << m;
+}
+
+// A run stopped by a guard while shearing says how far it got. Platens at an inertial number
+// of 0.3 (120x the ci limit) overlap the balls within a few hundred steps (measured: the
+// overlap guard at step 994, 0.2 s); the reported strain and q are the series' last sample.
+TEST(TriaxialServo, FailureWhileShearingReportsTheStateReached) {
+  Scene scene = testing::group_b();
+  scene.protocol.inertial_number = 0.3;
+  const TriaxialResult res =
+      run_triaxial(scene, {.sigma_3 = 0.8e6}, testing::cached_specimen(scene));
+  ASSERT_FALSE(res.ok);
+  ASSERT_FALSE(res.series.eps_1.empty()) << res.failure;
+  const std::string& m = res.failure;
+  EXPECT_NE(m.find("(stage shearing)"), std::string::npos) << m;
+  std::ostringstream eps;
+  eps.precision(4);
+  eps << "[shearing had reached eps_1 " << 100.0 * res.series.eps_1.back() << " %, q ";
+  EXPECT_NE(m.find(eps.str()), std::string::npos) << "\"" << eps.str() << "\" not in: " << m;
+  EXPECT_NE(m.find("largest q "), std::string::npos) << m;
 }
 
 }  // namespace
