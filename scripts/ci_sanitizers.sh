@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The CI's sanitizer job (issue 9): builds the unit tests with the `asan` preset (ASan + UBSan)
-# and runs them once more: 132 tests. At -O1 -g1 it took 513 s to build and 182 s to test on
-# 2 cores at load ~3.5; at -O2 -g, 1415 s (load 3-4, one mid-build source change) and 61 s.
+# and runs them once more: 140 tests. At -O1 -g1, from a clean clone on an otherwise idle
+# host: 327 s to build, 65 s to test (at load ~3.5: 513 s and 182 s). At -O2 -g it had taken
+# 1415 s to build (load 3-4, one mid-build source change) and 61 s to test.
 # Long DEM and calibration tests are left out (SLOW below): the sanitizers look for memory and
 # undefined-behaviour errors, which the short tests reach in the same code. Any report fails
 # the job (halt_on_error).
