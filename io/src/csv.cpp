@@ -10,20 +10,29 @@
 namespace demcal::io {
 namespace {
 
-std::string quote_name(const std::string& name) {
-  const bool needs = name.find_first_of(",\"") != std::string::npos ||
-                     (!name.empty() && (name.front() == ' ' || name.back() == ' '));
-  if (!needs) return name;
+std::string trim(const std::string& s) {
+  std::size_t b = s.find_first_not_of(" \t");
+  if (b == std::string::npos) return "";
+  std::size_t e = s.find_last_not_of(" \t");
+  return s.substr(b, e - b + 1);
+}
+
+}  // namespace
+
+std::string csv_field(const std::string& text) {
+  const bool needs = text.find_first_of(",\"\n") != std::string::npos ||
+                     (!text.empty() && (text.front() == ' ' || text.back() == ' '));
+  if (!needs) return text;
   std::string out = "\"";
-  for (char c : name) {
+  for (char c : text) {
     if (c == '"') out += '"';
-    out += c;
+    out += c == '\n' ? ' ' : c;
   }
   return out + "\"";
 }
 
 // Splits one line into fields, honouring double quotes ("" is a literal quote).
-std::vector<std::string> split_fields(const std::string& line) {
+std::vector<std::string> split_csv_fields(const std::string& line) {
   std::vector<std::string> out;
   std::string field;
   bool quoted = false;
@@ -51,22 +60,13 @@ std::vector<std::string> split_fields(const std::string& line) {
   return out;
 }
 
-std::string trim(const std::string& s) {
-  std::size_t b = s.find_first_not_of(" \t");
-  if (b == std::string::npos) return "";
-  std::size_t e = s.find_last_not_of(" \t");
-  return s.substr(b, e - b + 1);
-}
-
-}  // namespace
-
 std::string to_csv(const std::vector<std::string>& header,
                    const std::vector<std::vector<double>>& columns) {
   check_table_shape(header, columns, "CSV table");
   std::string out;
   for (std::size_t i = 0; i < header.size(); ++i) {
     if (i > 0) out += ',';
-    out += quote_name(header[i]);
+    out += csv_field(header[i]);
   }
   out += '\n';
   const std::size_t rows = columns.empty() ? 0 : columns.front().size();
@@ -101,7 +101,7 @@ Table parse_csv(const std::string& text, const std::string& name) {
     if (!line.empty() && line.back() == '\r') line.pop_back();
     const std::string trimmed = trim(line);
     if (trimmed.empty() || trimmed.front() == '#') continue;
-    std::vector<std::string> fields = split_fields(line);
+    std::vector<std::string> fields = split_csv_fields(line);
     const std::string where = name + ":" + std::to_string(line_no) + ": ";
     if (!have_header) {
       for (std::string& f : fields) t.names.push_back(trim(f));

@@ -8,6 +8,7 @@
 
 #include "demcal/exp/analysis/angles.hpp"
 #include "demcal/exp/analysis/envelope.hpp"
+#include "demcal/io/csv.hpp"
 
 namespace demcal::exp::fidelity {
 
@@ -19,41 +20,6 @@ const char* kHeader =
     "setting,level,seed,sigma_3_Pa,ok,q_f_Pa,eps_1f,sigma_3f_Pa,sigma_1f_Pa,G_Pa,loops,steps,"
     "balls,generation_s,wall_s,start_s,end_s,failure";
 constexpr std::size_t kFields = 18;
-
-std::string quoted(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"') out += '"';
-    out += c == '\n' ? ' ' : c;
-  }
-  return out + "\"";
-}
-
-// One CSV line into fields; "..." fields may hold commas and doubled quotes.
-std::vector<std::string> split_line(const std::string& line) {
-  std::vector<std::string> f(1);
-  bool in_quotes = false;
-  for (std::size_t i = 0; i < line.size(); ++i) {
-    const char c = line[i];
-    if (in_quotes) {
-      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
-        f.back() += '"';
-        ++i;
-      } else if (c == '"') {
-        in_quotes = false;
-      } else {
-        f.back() += c;
-      }
-    } else if (c == '"') {
-      in_quotes = true;
-    } else if (c == ',') {
-      f.emplace_back();
-    } else {
-      f.back() += c;
-    }
-  }
-  return f;
-}
 
 double number(const std::string& s) {
   if (s == "nan" || s == "-nan") return kNaN;
@@ -77,7 +43,7 @@ std::string runs_csv(const std::vector<RunRecord>& runs) {
     o << r.setting << ',' << r.level << ',' << r.seed << ',' << r.sigma_3 << ',' << (r.ok ? 1 : 0)
       << ',' << r.q_f << ',' << r.eps_1_f << ',' << r.sigma_3_f << ',' << r.sigma_1_f << ',' << r.G
       << ',' << r.loops << ',' << r.steps << ',' << r.balls << ',' << r.generation_s << ','
-      << r.wall_s << ',' << r.start_s << ',' << r.end_s << ',' << quoted(r.failure) << "\n";
+      << r.wall_s << ',' << r.start_s << ',' << r.end_s << ',' << io::csv_field(r.failure) << "\n";
   return o.str();
 }
 
@@ -96,7 +62,7 @@ std::vector<RunRecord> parse_runs_csv(const std::string& text, const std::string
       header = true;
       continue;
     }
-    const std::vector<std::string> f = split_line(line);
+    const std::vector<std::string> f = io::split_csv_fields(line);
     if (f.size() != kFields)
       throw std::runtime_error(at + "expected " + std::to_string(kFields) + " fields, got " +
                                std::to_string(f.size()));
