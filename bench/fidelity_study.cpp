@@ -5,7 +5,6 @@
 // seed-to-seed spread beside each error, and marks the time/error Pareto front. Writes
 // DIR/runs.csv, DIR/fidelity.csv (read by `report DIR`, figures.fidelity_chart) and
 // DIR/README.md. The study file and the arithmetic are in demcal/exp/fidelity/.
-#include <omp.h>
 
 #include <chrono>
 #include <cmath>
@@ -74,7 +73,6 @@ std::vector<RunRecord> run_setting(const Study& st, const Setting& set, int thre
   std::vector<double> gen_s(ns, 0.0);
 #pragma omp parallel for schedule(dynamic) num_threads(threads)
   for (std::size_t k = 0; k < ns; ++k) {
-    omp_set_num_threads(1);  // the engine asks omp_get_max_threads() above 2,000 balls
     const auto g0 = Clock::now();
     try {
       specs[k] = exp::generate_specimen(scenes[k]);
@@ -86,7 +84,6 @@ std::vector<RunRecord> run_setting(const Study& st, const Setting& set, int thre
   std::vector<RunRecord> out(ns * np);
 #pragma omp parallel for schedule(dynamic) num_threads(threads)
   for (std::size_t j = 0; j < ns * np; ++j) {
-    omp_set_num_threads(1);
     const std::size_t k = j / np, i = j % np;
     RunRecord& r = out[j];
     r.setting = set.label;

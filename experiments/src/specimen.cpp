@@ -168,6 +168,7 @@ std::shared_ptr<const Specimen> generate_specimen(const Scene& scene,
   w.stage = "generation";
   w.settings.local_damping = 0.7;
   w.settings.dt_safety = scene.numerics.timestep_safety;
+  w.settings.threads = scene.numerics.threads;  // as the test's world (0: OpenMP's count)
   w.settings.max_overlap_fraction = 1e9;  // the growth starts from random overlaps
   w.settings.rotation = true;
   w.ball_law.effective_modulus = scene.specimen.generation_modulus;
