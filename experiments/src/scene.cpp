@@ -31,7 +31,7 @@ const std::vector<Fidelity>& levels() {
       {"fast", 0.12, 0.24, 10e-3, 24e-3, 3e-3, 0.82},     // ~ 1,700 balls
       {"standard", 0.20, 0.40, 8e-3, 33e-3, 1e-3, 0.88},  // ~ 13,000 balls
       {"high", 0.305, 0.61, 7e-3, 51.2e-3, 1e-3, 0.95},   // ~ 68,000 balls
-      {"full", 0.305, 0.61, 4.7e-3, 51.2e-3, 1e-3, 1.0},  // ~ 197,000 balls (paper: 194,232)
+      {"full", 0.305, 0.61, 4.7e-3, 51.2e-3, 1e-3, 1.0, 1.0},  // ~ 197,000 (paper: 194,232)
   };
   return table;
 }
@@ -190,6 +190,8 @@ Scene parse_scene(const YAML::Node& document, const std::string& source_name,
         nu->number_or("timestep_safety", 0.8, Range{0.0, 1.0, true, false});
     s.numerics.seed = nu->integer_or("seed", 1, Range::non_negative());
     s.numerics.threads = static_cast<int>(nu->integer_or("threads", 0, Range::closed(0, 1024)));
+    s.numerics.max_overlap_fraction =
+        nu->number_or("max_overlap_fraction", 0.0, Range::closed(0.0, 1.0));
   }
   root.finish();
 

@@ -166,7 +166,9 @@ TriaxialResult run_triaxial(const Scene& scene, const TriaxialRequest& req,
 
     // Shearing: platens at constant speed, lateral servo holds sigma_3.
     w.stage = "shearing";
-    w.settings.max_overlap_fraction = 0.5;
+    w.settings.max_overlap_fraction = scene.numerics.max_overlap_fraction > 0.0
+                                          ? scene.numerics.max_overlap_fraction
+                                          : scene.specimen.fidelity.shear_overlap_fraction;
     const double h0 = platen_gap(w);
     const double r0 = w.cylinder->radius;
     const double v_platen = 0.5 * eps_dot * h0;
@@ -304,6 +306,11 @@ TriaxialResult run_triaxial(const Scene& scene, const TriaxialRequest& req,
       m << " [shearing had reached eps_1 " << 100.0 * s.eps_1.back() << " %, q "
         << (s.sigma_1.back() - s.sigma_3.back()) / 1e6 << " MPa, largest q " << q_max / 1e6
         << " MPa]";
+      if (e.kind() == dem::DemError::Kind::Overlap)
+        m << "; if q and the energies were smooth up to here, the pair may be a small ball "
+             "pressed into a large one by a sound force chain: numerics.max_overlap_fraction "
+             "(0 < f <= 1; 0, the default, takes the level's "
+          << scene.specimen.fidelity.shear_overlap_fraction << ") raises the guard";
       res.failure += m.str();
     }
   }

@@ -87,7 +87,7 @@ TEST(SceneValidation, ShippedScenesParse) {
   EXPECT_TRUE(scene_problems(YAML::LoadFile(kConfigs + "/scenes/weng2013_groupA.yaml")).empty());
 }
 
-// Ten mistakes in one scene: all ten come back at once, each with path, value and rule.
+// Eleven mistakes in one scene: all eleven come back at once, each with path, value and rule.
 TEST(SceneValidation, EveryProblemAtOnceWithPathValueAndRange) {
   YAML::Node doc = group_b();
   doc["materials"]["density"] = "2150 kg";                     // wrong unit
@@ -100,8 +100,10 @@ TEST(SceneValidation, EveryProblemAtOnceWithPathValueAndRange) {
   doc["specimen"]["fidelity"] = "ultra";
   doc["numerics"]["local_damping"] = "1.0";
   doc["numerics"]["timestep_safety"] = "1.5";
+  doc["numerics"]["max_overlap_fraction"] = "1.2";
   const auto p = scene_problems(doc);
-  EXPECT_EQ(p.size(), 10u) << joined(p);
+  EXPECT_EQ(p.size(), 11u) << joined(p);
+  EXPECT_TRUE(has(p, "numerics.max_overlap_fraction: must be in [0, 1], got 1.2")) << joined(p);
   EXPECT_TRUE(has(p, "materials.ball_ball.friction: must be >= 0, got -0.3")) << joined(p);
   EXPECT_TRUE(has(p, "materials.ball_ball.kappa: must be > 0, got 0")) << joined(p);
   EXPECT_TRUE(has(p, "materials.ball_ball.normal_damping: must be in [0, 0.999], got 1.0"))

@@ -107,6 +107,28 @@ TEST(TriaxialServo, FailureWhileShearingReportsTheStateReached) {
   eps << "[shearing had reached eps_1 " << 100.0 * res.series.eps_1.back() << " %, q ";
   EXPECT_NE(m.find(eps.str()), std::string::npos) << "\"" << eps.str() << "\" not in: " << m;
   EXPECT_NE(m.find("largest q "), std::string::npos) << m;
+  // An overlap stop names the setting that raises the guard, with the level's value.
+  EXPECT_NE(m.find("numerics.max_overlap_fraction (0 < f <= 1; 0, the default, takes the "
+                   "level's 0.5)"),
+            std::string::npos)
+      << m;
+}
+
+// numerics.max_overlap_fraction is the guard while shearing. The ci run at the scene's own
+// settings passes with the level's 0.5 (the golden test runs it); a guard of 0.02 of the
+// mean radius is below the overlaps that sound contacts reach under 0.8 MPa (mean overlap is
+// about 2 % of the radius after consolidation), so the same run must stop while shearing.
+TEST(TriaxialServo, MaxOverlapFractionIsTheShearingGuard) {
+  Scene scene = testing::group_b();
+  EXPECT_EQ(scene.numerics.max_overlap_fraction, 0.0);
+  EXPECT_EQ(scene.specimen.fidelity.shear_overlap_fraction, 0.5);
+  EXPECT_EQ(fidelity_level("full").shear_overlap_fraction, 1.0);
+  scene.numerics.max_overlap_fraction = 0.02;
+  const TriaxialResult res =
+      run_triaxial(scene, {.sigma_3 = 0.8e6}, testing::cached_specimen(scene));
+  ASSERT_FALSE(res.ok);
+  EXPECT_NE(res.failure.find("(stage shearing)"), std::string::npos) << res.failure;
+  EXPECT_NE(res.failure.find("max_overlap_fraction 0.02"), std::string::npos) << res.failure;
 }
 
 }  // namespace

@@ -41,6 +41,12 @@ struct Fidelity {
   // Assumed from random-close-packing fractions (about 0.64 for a narrow grading against about
   // 0.8 for the paper's 11:1 grading); the fidelity study measures what it costs.
   double solid_fraction_scale = 1.0;
+  // The overlap guard's fraction while shearing (dem::overlap_limit). 0.5 keeps a small
+  // ball's centre outside a large one; `full` needs 1.0 (a small ball may sink its whole radius
+  // into a gravel ball): its 4.7 mm / 44.7 mm pairs get the soft deformability spring
+  // pi rmin^2 E* / (ri + rj), 5x softer than a matrix-matrix pair, and in a sound run at
+  // 0.8 MPa one reached 0.5 x 2 rmin at 4.15 % axial strain, q 3.27 MPa and rising smoothly.
+  double shear_overlap_fraction = 0.5;
 };
 
 // The PFC porosity a level generates for a scene porosity n: 1 - scale (1 - n).
@@ -93,6 +99,8 @@ struct Numerics {
   double timestep_safety = 0.8;
   long seed = 1;
   int threads = 0;  // 0: all available
+  // Overlap guard while shearing; 0 takes the fidelity level's shear_overlap_fraction.
+  double max_overlap_fraction = 0.0;
 };
 
 struct Scene {
