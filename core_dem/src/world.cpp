@@ -96,10 +96,16 @@ void World::step_impl(long n) {
     // On one thread the contact loop adds each slot's force and moments straight onto its
     // two bodies (slot order, so each body sums in the adjacency order of the gather: the
     // same additions, bitwise the same result) and the body pass skips the gather.
-    if (step_threads() == 1) {
+    const int nt = step_threads();
+    if (nt == 1) {
       ball_ball_forces<Bonds, true>();
       integrate<Rotation, WithClumps, true>();
+    } else if constexpr (!WithClumps) {
+      if (!owned_.valid || owned_.threads != nt) build_owned(nt);
+      owned_step<Bonds, Rotation>();
     } else {
+      // Clump members are moved by their clump after the body pass, so clump scenes keep
+      // the per-slot store and the gather.
       ball_ball_forces<Bonds, false>();
       integrate<Rotation, WithClumps, false>();
     }
@@ -121,6 +127,7 @@ void World::rebuild() {
   search_.find_pairs(bodies.pos, bodies.radius, skin_, pairs_, step_threads());
   if (!clumps.empty()) drop_clump_internal_pairs();
   contacts_.rebuild(pairs_, n);
+  owned_.valid = false;
   acc_force_.assign(n, Vec3{});
   acc_torque_.assign(n, Vec3{});
   pos_at_rebuild_ = bodies.pos;
@@ -161,6 +168,16 @@ void World::update_wall_lists() {
       if (!(near >> k & 1u)) wall_shear_[b * nw + k] = Vec3{};
     wall_near_[b] = near;
   }
+  // The bodies near a wall, in order, for the owned step's per-(body, wall) store.
+  wall_list_.clear();
+  wall_slot_.assign(n, 0);
+  for (std::size_t b = 0; b < n; ++b) {
+    if (wall_near_[b] == 0) continue;
+    wall_slot_[b] = static_cast<std::uint32_t>(wall_list_.size());
+    wall_list_.push_back(static_cast<std::uint32_t>(b));
+  }
+  wall_hits_.assign(wall_list_.size() * std::max<std::size_t>(nw, 1), WallHit{});
+  wall_touched_.assign(wall_list_.size(), 0);
 }
 
 // Dashpot coefficients per slot, after update_timestep (density scaling sets inv_mass).
@@ -259,152 +276,388 @@ void World::update_timestep() {
                    "no finite critical time step: check the contact stiffnesses and masses");
 }
 
+namespace detail {
+
+// What the contact kernel reads, gathered once per step.
+struct SlotCtx {
+  double dt;
+  LinearLaw law;
+  bool dashpot_n, dashpot_s;
+  ParallelBondLaw blaw;
+  double tan_fa;
+  const Vec3* pos;
+  const Vec3* vel;
+  const Vec3* omg;
+  const double* rad;
+  double max_frac;
+  Vec3* acc_f;
+  Vec3* acc_t;
+};
+
+// One ball-ball slot: its force and moments from the pair's state and history. Scatter adds
+// them onto the two bodies' sums (slot order is each body's summation order); otherwise the
+// moments are stored per slot (force is stored either way) for a later, ordered addition.
+template <bool Bonds, bool Scatter>
+[[gnu::always_inline]] inline void slot_force(BallContacts& C, std::size_t c, const SlotCtx& x,
+                                              long& bad, long& broken) {
+  const std::uint32_t i = C.i[c], j = C.j[c];
+  const Vec3 d = x.pos[j] - x.pos[i];
+  const double dist2 = norm2(d);
+  const double ri = x.rad[i], rj = x.rad[j];
+  const double rsum = ri + rj;
+  const double dt = x.dt;
+  bool bonded = false;
+  if constexpr (Bonds) bonded = C.bonded[c] != 0;
+  if constexpr (Bonds) C.broke[c] = 0;
+  if (!bonded && dist2 >= rsum * rsum) {
+    // Outputs are already zero when the slot was apart last step too (fn > 0 whenever it
+    // touched; a bond that held it wrote force or torque, so Bonds clears always).
+    // Scatter adds nothing: the gather's zero terms leave every sum unchanged (a sum
+    // starts at +0 and adding +-0 keeps it).
+    if (Bonds || C.fn[c] != 0.0) {
+      C.shear[c] = Vec3{};
+      C.force[c] = Vec3{};
+      if constexpr (!Scatter) {
+        C.torque[2 * c] = Vec3{};
+        C.torque[2 * c + 1] = Vec3{};
+      }
+      C.fn[c] = 0.0;
+    }
+    return;
+  }
+  const double dist = std::sqrt(dist2);
+  const Vec3 n = d * (1.0 / dist);
+  const double gap = dist - rsum;
+  const double ai = ri + 0.5 * gap, aj = rj + 0.5 * gap;  // arms to the contact point
+  const Vec3 vc = x.vel[j] - x.vel[i] - cross(x.omg[j], n) * aj - cross(x.omg[i], n) * ai;
+  const double vn = dot(vc, n);
+  const Vec3 vt = vc - n * vn;
+  const double twist = 0.5 * dot(x.omg[i] + x.omg[j], n) * dt;
+  Vec3 f{};
+  Vec3 moment_j{};
+  double fn_lin = 0.0;
+  if (gap < 0.0) {
+    const double overlap = -gap;
+    if (overlap > overlap_limit(x.max_frac, ri, rj)) bad = std::min(bad, static_cast<long>(c));
+    const Springs s = ball_ball_springs(x.law, ri, rj);
+    fn_lin = s.kn * overlap;
+    double fn_tot = fn_lin;
+    if (x.dashpot_n) fn_tot -= C.damp_n[c] * vn;
+    Vec3 fs = rotate_into_plane(C.shear[c], n, twist);
+    fs -= vt * (s.ks * dt);
+    const double fs_max = x.law.friction * fn_lin;
+    const double fs2 = norm2(fs);
+    bool sliding = false;
+    if (fs2 > fs_max * fs_max) {
+      fs = fs2 > 0.0 ? fs * (fs_max / std::sqrt(fs2)) : Vec3{};
+      sliding = true;
+    }
+    C.shear[c] = fs;
+    // The force on j: repulsion along n, shear opposing the slip of j relative to i.
+    f = n * fn_tot + fs;
+    if (x.dashpot_s && !sliding) f -= vt * C.damp_s[c];
+  } else {
+    C.shear[c] = Vec3{};
+  }
+  if constexpr (Bonds) {
+    if (bonded) {
+      const ParallelBondLaw& blaw = x.blaw;
+      const BondGeometry g = bond_geometry(blaw, ri, rj);
+      double& bfn = C.bond_fn[c];
+      bfn += g.kn * g.area * vn * dt;  // separation raises tension
+      Vec3 bfs = rotate_into_plane(C.bond_fs[c], n, twist) - vt * (g.ks * g.area * dt);
+      const Vec3 dtheta = (x.omg[j] - x.omg[i]) * dt;
+      const double dtheta_t = dot(dtheta, n);
+      const Vec3 dtheta_b = dtheta - n * dtheta_t;
+      double bmt = C.bond_mt[c] - g.ks * g.polar * dtheta_t;
+      Vec3 bmb = rotate_into_plane(C.bond_mb[c], n, twist) - dtheta_b * (g.kn * g.inertia);
+      const double sigma = bfn / g.area + blaw.moment_factor * norm(bmb) * g.radius / g.inertia;
+      const double tau =
+          norm(bfs) / g.area + blaw.moment_factor * std::abs(bmt) * g.radius / g.polar;
+      const double strength_s = blaw.cohesion - (bfn / g.area) * x.tan_fa;
+      if (sigma >= blaw.tensile_strength || tau >= strength_s) {
+        C.bonded[c] = 0;
+        C.bond_fn[c] = 0.0;
+        C.bond_fs[c] = Vec3{};
+        C.bond_mt[c] = 0.0;
+        C.bond_mb[c] = Vec3{};
+        C.broke[c] = 1;
+        ++broken;
+      } else {
+        C.bond_fs[c] = bfs;
+        C.bond_mt[c] = bmt;
+        C.bond_mb[c] = bmb;
+        f += bfs - n * bfn;  // tension pulls j back toward i
+        moment_j = n * bmt + bmb;
+      }
+    }
+  }
+  const Vec3 nxf = cross(n, f);
+  C.force[c] = f;
+  const Vec3 t_i = nxf * (-ai) - moment_j;
+  const Vec3 t_j = nxf * (-aj) + moment_j;
+  if constexpr (Scatter) {
+    x.acc_f[i] += f * -1.0;
+    x.acc_t[i] += t_i;
+    x.acc_f[j] += f * 1.0;
+    x.acc_t[j] += t_j;
+  } else {
+    C.torque[2 * c] = t_i;
+    C.torque[2 * c + 1] = t_j;
+  }
+  C.fn[c] = fn_lin;
+}
+
+// What the body pass reads and writes, gathered once per step.
+struct BodyCtx {
+  Bodies* B;
+  const BallContacts* C;
+  Vec3* acc_f;
+  Vec3* acc_t;
+  const PlaneWall* pl;
+  std::size_t n_planes;
+  const CylinderWall* cyl;
+  std::size_t nw;
+  Vec3* wall_shear;
+  const std::uint8_t* wall_near;
+  const Vec3* pos_at_rebuild;
+  double dt, alpha, max_frac;
+  Vec3 g;
+  bool gravity;
+};
+
+// Where a body's wall contacts go: added onto its block's partial sums (Hits false), or
+// stored per (body, wall) for the ordered sum after the parallel pass (Hits true).
+struct WallSink {
+  WallPartial* part = nullptr;  // the block's partials [wall]
+  WallHit* hits = nullptr;      // the body's hits [wall]
+  std::uint8_t* touched = nullptr;
+};
+
+// One body: its contact sums (scattered into acc, or gathered from the slots in slot
+// order), wall contacts, gravity, local damping, and the central-difference update.
+template <bool Rotation, bool WithClumps, bool Scatter, bool Hits>
+[[gnu::always_inline]] inline void integrate_body(std::size_t b, const BodyCtx& x, WallSink sink,
+                                                  double& max_d2, long& bad) {
+  Bodies& B = *x.B;
+  Vec3 f{}, t{};
+  if constexpr (Scatter) {
+    f = x.acc_f[b];
+    t = x.acc_t[b];
+    x.acc_f[b] = Vec3{};
+    x.acc_t[b] = Vec3{};
+  } else {
+    const BallContacts& C = *x.C;
+    for (std::uint32_t e = C.adj_start[b]; e < C.adj_start[b + 1]; ++e) {
+      const std::uint32_t a = C.adj[e];
+      const double side = (a & 1u) ? 1.0 : -1.0;  // force is on j; i gets minus it
+      f += C.force[a >> 1] * side;
+      t += C.torque[a];
+    }
+  }
+  const Vec3 pos = B.pos[b];
+  const double r = B.radius[b];
+  const Vec3 v = B.vel[b];
+  const Vec3 w = B.omega[b];
+  const double dt = x.dt;
+  const std::size_t nw = x.nw;
+  if constexpr (Hits) *sink.touched = 0;
+  // Walls: the inward normal n_w, the gap, and the wall's velocity at the contact.
+  for (unsigned near = x.wall_near[b]; near != 0; near &= near - 1) {
+    const std::size_t k = static_cast<std::size_t>(__builtin_ctz(near));
+    Vec3 nw_dir;
+    double gap;
+    double wall_speed;
+    const LinearLaw* law;
+    if (k < x.n_planes) {
+      nw_dir = x.pl[k].normal;
+      gap = dot(pos - x.pl[k].point, nw_dir) - r;
+      wall_speed = x.pl[k].speed;
+      law = &x.pl[k].law;
+    } else {
+      const double dx = pos.x - x.cyl->cx, dy = pos.y - x.cyl->cy;
+      const double rho = std::sqrt(dx * dx + dy * dy);
+      gap = x.cyl->radius - rho - r;
+      if (gap >= 0.0) {
+        x.wall_shear[b * nw + k] = Vec3{};
+        continue;
+      }
+      nw_dir = rho > 0.0 ? Vec3{-dx / rho, -dy / rho, 0.0} : Vec3{1.0, 0.0, 0.0};
+      wall_speed = x.cyl->speed;
+      law = &x.cyl->law;
+    }
+    if (gap >= 0.0) {
+      x.wall_shear[b * nw + k] = Vec3{};
+      continue;
+    }
+    const double overlap = -gap;
+    if (overlap > x.max_frac * r) bad = std::min(bad, static_cast<long>(b));
+    const Springs s = ball_wall_springs(*law, r);
+    const Vec3 arm = nw_dir * (-(r - 0.5 * overlap));
+    const Vec3 vc = v + cross(w, arm) - nw_dir * wall_speed;
+    const double vn = dot(vc, nw_dir);
+    const Vec3 vt = vc - nw_dir * vn;
+    const double fn_lin = s.kn * overlap;
+    double fn_tot = fn_lin;
+    const double m = 1.0 / B.inv_mass[b];  // only for a touching wall
+    if (law->beta_n > 0.0) fn_tot -= 2.0 * law->beta_n * std::sqrt(m * s.kn) * vn;
+    Vec3 fs = rotate_into_plane(x.wall_shear[b * nw + k], nw_dir, 0.0);
+    fs -= vt * (s.ks * dt);
+    const double fs_max = law->friction * fn_lin;
+    const double fs2 = norm2(fs);
+    bool sliding = false;
+    if (fs2 > fs_max * fs_max) {
+      fs = fs2 > 0.0 ? fs * (fs_max / std::sqrt(fs2)) : Vec3{};
+      sliding = true;
+    }
+    x.wall_shear[b * nw + k] = fs;
+    Vec3 fb = nw_dir * fn_tot + fs;
+    if (law->beta_s > 0.0 && !sliding) fb -= vt * (2.0 * law->beta_s * std::sqrt(m * s.ks));
+    f += fb;
+    t += cross(arm, fb);
+    if constexpr (Hits) {
+      sink.hits[k] = WallHit{fn_tot, s.kn, fb};
+      *sink.touched |= static_cast<std::uint8_t>(1u << k);
+    } else {
+      sink.part[k].fn += fn_tot;
+      sink.part[k].k += s.kn;
+      sink.part[k].f -= fb;
+    }
+  }
+  const std::uint8_t flag = B.flags[b];
+  if constexpr (WithClumps) {
+    if (flag & kClumpMember) {  // integrate_clumps moves it (gravity acts on the clump)
+      B.force[b] = f;
+      B.torque[b] = t;
+      return;
+    }
+  }
+  if (x.gravity) f += x.g * B.mass[b];
+  B.force[b] = f;
+  B.torque[b] = t;
+  const double alpha = x.alpha;
+  Vec3 vn = v;
+  if (!(flag & kFixTranslation)) {
+    Vec3 fd = f;
+    if (alpha > 0.0) {
+      fd.x -= alpha * std::abs(f.x) * sgn(v.x);
+      fd.y -= alpha * std::abs(f.y) * sgn(v.y);
+      fd.z -= alpha * std::abs(f.z) * sgn(v.z);
+    }
+    vn = v + fd * (B.inv_mass[b] * dt);
+    B.vel[b] = vn;
+  }
+  const Vec3 xn = pos + vn * dt;
+  B.pos[b] = xn;
+  if constexpr (Rotation) {
+    if (!(flag & kFixRotation)) {
+      Vec3 td = t;
+      if (alpha > 0.0) {
+        td.x -= alpha * std::abs(t.x) * sgn(w.x);
+        td.y -= alpha * std::abs(t.y) * sgn(w.y);
+        td.z -= alpha * std::abs(t.z) * sgn(w.z);
+      }
+      B.omega[b] = w + td * (B.inv_inertia[b] * dt);
+    }
+  }
+  if (!is_finite(xn) || !is_finite(vn)) bad = std::min(bad, static_cast<long>(b));
+  max_d2 = std::max(max_d2, norm2(xn - x.pos_at_rebuild[b]));
+}
+
+}  // namespace detail
+
+using detail::BodyCtx;
+using detail::SlotCtx;
+using detail::WallSink;
+
+SlotCtx World::slot_ctx() {
+  SlotCtx x{};
+  x.dt = dt_;
+  x.law = ball_law;
+  x.dashpot_n = ball_law.beta_n > 0.0;
+  x.dashpot_s = ball_law.beta_s > 0.0;
+  if (bond_law) x.blaw = *bond_law;
+  x.tan_fa = std::tan(x.blaw.friction_angle);
+  x.pos = bodies.pos.data();
+  x.vel = bodies.vel.data();
+  x.omg = bodies.omega.data();
+  x.rad = bodies.radius.data();
+  x.max_frac = settings.max_overlap_fraction;
+  x.acc_f = acc_force_.data();
+  x.acc_t = acc_torque_.data();
+  return x;
+}
+
+BodyCtx World::body_ctx() {
+  BodyCtx x{};
+  x.B = &bodies;
+  x.C = &contacts_;
+  x.acc_f = acc_force_.data();
+  x.acc_t = acc_torque_.data();
+  x.pl = planes.data();
+  x.n_planes = planes.size();
+  x.cyl = cylinder ? &*cylinder : nullptr;
+  x.nw = static_cast<std::size_t>(n_walls());
+  x.wall_shear = wall_shear_.data();
+  x.wall_near = wall_near_.data();
+  x.pos_at_rebuild = pos_at_rebuild_.data();
+  x.dt = dt_;
+  x.alpha = settings.local_damping;
+  x.max_frac = settings.max_overlap_fraction;
+  x.g = settings.gravity;
+  x.gravity = norm2(settings.gravity) > 0.0;
+  return x;
+}
+
+void World::throw_ball_overlap(long bad) {
+  const BallContacts& C = contacts_;
+  const double max_frac = settings.max_overlap_fraction;
+  const std::uint32_t i = C.i[bad], j = C.j[bad];
+  const double ri = bodies.radius[i], rj = bodies.radius[j];
+  const double overlap = ri + rj - norm(bodies.pos[j] - bodies.pos[i]);
+  std::ostringstream s;
+  s << "excessive overlap at step " << step_ << " (stage " << stage << "): bodies " << i
+    << " (radius " << ri << " m) and " << j << " (radius " << rj << " m) overlap by " << overlap
+    << " m, more than the limit " << overlap_limit(max_frac, ri, rj)
+    << " m (max_overlap_fraction " << max_frac
+    << " of the mean radius, at most twice that of the smaller radius); lower the timestep "
+       "safety factor, the loading speed or the servo gain, or raise "
+       "the contact stiffness";
+  throw DemError(DemError::Kind::Overlap, s.str());
+}
+
+void World::throw_body_bad(long bad) {
+  const std::size_t b = static_cast<std::size_t>(bad);
+  const Bodies& B = bodies;
+  std::ostringstream s;
+  if (!is_finite(B.pos[b]) || !is_finite(B.vel[b])) {
+    s << "non-finite position or velocity at step " << step_ << " (stage " << stage << ") for "
+      << body_text(b, B)
+      << "; the run went unstable: lower the timestep safety factor or check the stiffnesses";
+    throw DemError(DemError::Kind::NonFinite, s.str());
+  }
+  s << "excessive wall overlap at step " << step_ << " (stage " << stage << ") for "
+    << body_text(b, B) << ", more than " << settings.max_overlap_fraction
+    << " of its radius; lower the wall speed, the servo gain or the timestep safety factor";
+  throw DemError(DemError::Kind::Overlap, s.str());
+}
+
 template <bool Bonds, bool Scatter>
 void World::ball_ball_forces() {
   const std::size_t nc = contacts_.size();
-  const double dt = dt_;
-  const LinearLaw law = ball_law;
-  const bool dashpot_n = law.beta_n > 0.0, dashpot_s = law.beta_s > 0.0;
-  ParallelBondLaw blaw{};
-  if constexpr (Bonds) blaw = *bond_law;
-  const double tan_fa = std::tan(blaw.friction_angle);
-  const Vec3* pos = bodies.pos.data();
-  const Vec3* vel = bodies.vel.data();
-  const Vec3* omg = bodies.omega.data();
-  const double* rad = bodies.radius.data();
+  const SlotCtx x = slot_ctx();
   BallContacts& C = contacts_;
-  const double max_frac = settings.max_overlap_fraction;
   long bad = std::numeric_limits<long>::max();
   long broken = 0;
-
-  Vec3* acc_f = acc_force_.data();
-  Vec3* acc_t = acc_torque_.data();
-
   const int nt = step_threads();
 #pragma omp parallel for if (!Scatter) num_threads(nt) schedule(static) reduction(min : bad) \
     reduction(+ : broken)
-  for (std::size_t c = 0; c < nc; ++c) {
-    const std::uint32_t i = C.i[c], j = C.j[c];
-    const Vec3 d = pos[j] - pos[i];
-    const double dist2 = norm2(d);
-    const double ri = rad[i], rj = rad[j];
-    const double rsum = ri + rj;
-    bool bonded = false;
-    if constexpr (Bonds) bonded = C.bonded[c] != 0;
-    if constexpr (Bonds) C.broke[c] = 0;
-    if (!bonded && dist2 >= rsum * rsum) {
-      // Outputs are already zero when the slot was apart last step too (fn > 0 whenever it
-      // touched; a bond that held it wrote force or torque, so Bonds clears always).
-      // Scatter adds nothing: the gather's zero terms leave every sum unchanged (a sum
-      // starts at +0 and adding +-0 keeps it).
-      if (Bonds || C.fn[c] != 0.0) {
-        C.shear[c] = Vec3{};
-        C.force[c] = Vec3{};
-        if constexpr (!Scatter) {
-          C.torque[2 * c] = Vec3{};
-          C.torque[2 * c + 1] = Vec3{};
-        }
-        C.fn[c] = 0.0;
-      }
-      continue;
-    }
-    const double dist = std::sqrt(dist2);
-    const Vec3 n = d * (1.0 / dist);
-    const double gap = dist - rsum;
-    const double ai = ri + 0.5 * gap, aj = rj + 0.5 * gap;  // arms to the contact point
-    const Vec3 vc = vel[j] - vel[i] - cross(omg[j], n) * aj - cross(omg[i], n) * ai;
-    const double vn = dot(vc, n);
-    const Vec3 vt = vc - n * vn;
-    const double twist = 0.5 * dot(omg[i] + omg[j], n) * dt;
-    Vec3 f{};
-    Vec3 moment_j{};
-    double fn_lin = 0.0;
-    if (gap < 0.0) {
-      const double overlap = -gap;
-      if (overlap > overlap_limit(max_frac, ri, rj)) bad = std::min(bad, static_cast<long>(c));
-      const Springs s = ball_ball_springs(law, ri, rj);
-      fn_lin = s.kn * overlap;
-      double fn_tot = fn_lin;
-      if (dashpot_n) fn_tot -= C.damp_n[c] * vn;
-      Vec3 fs = rotate_into_plane(C.shear[c], n, twist);
-      fs -= vt * (s.ks * dt);
-      const double fs_max = law.friction * fn_lin;
-      const double fs2 = norm2(fs);
-      bool sliding = false;
-      if (fs2 > fs_max * fs_max) {
-        fs = fs2 > 0.0 ? fs * (fs_max / std::sqrt(fs2)) : Vec3{};
-        sliding = true;
-      }
-      C.shear[c] = fs;
-      // The force on j: repulsion along n, shear opposing the slip of j relative to i.
-      f = n * fn_tot + fs;
-      if (dashpot_s && !sliding) f -= vt * C.damp_s[c];
-    } else {
-      C.shear[c] = Vec3{};
-    }
-    if constexpr (Bonds) {
-      if (bonded) {
-        const BondGeometry g = bond_geometry(blaw, ri, rj);
-        double& bfn = C.bond_fn[c];
-        bfn += g.kn * g.area * vn * dt;  // separation raises tension
-        Vec3 bfs = rotate_into_plane(C.bond_fs[c], n, twist) - vt * (g.ks * g.area * dt);
-        const Vec3 dtheta = (omg[j] - omg[i]) * dt;
-        const double dtheta_t = dot(dtheta, n);
-        const Vec3 dtheta_b = dtheta - n * dtheta_t;
-        double bmt = C.bond_mt[c] - g.ks * g.polar * dtheta_t;
-        Vec3 bmb = rotate_into_plane(C.bond_mb[c], n, twist) - dtheta_b * (g.kn * g.inertia);
-        const double sigma = bfn / g.area + blaw.moment_factor * norm(bmb) * g.radius / g.inertia;
-        const double tau =
-            norm(bfs) / g.area + blaw.moment_factor * std::abs(bmt) * g.radius / g.polar;
-        const double strength_s = blaw.cohesion - (bfn / g.area) * tan_fa;
-        if (sigma >= blaw.tensile_strength || tau >= strength_s) {
-          C.bonded[c] = 0;
-          C.bond_fn[c] = 0.0;
-          C.bond_fs[c] = Vec3{};
-          C.bond_mt[c] = 0.0;
-          C.bond_mb[c] = Vec3{};
-          C.broke[c] = 1;
-          ++broken;
-        } else {
-          C.bond_fs[c] = bfs;
-          C.bond_mt[c] = bmt;
-          C.bond_mb[c] = bmb;
-          f += bfs - n * bfn;  // tension pulls j back toward i
-          moment_j = n * bmt + bmb;
-        }
-      }
-    }
-    const Vec3 nxf = cross(n, f);
-    C.force[c] = f;
-    const Vec3 t_i = nxf * (-ai) - moment_j;
-    const Vec3 t_j = nxf * (-aj) + moment_j;
-    if constexpr (Scatter) {
-      acc_f[i] += f * -1.0;
-      acc_t[i] += t_i;
-      acc_f[j] += f * 1.0;
-      acc_t[j] += t_j;
-    } else {
-      C.torque[2 * c] = t_i;
-      C.torque[2 * c + 1] = t_j;
-    }
-    C.fn[c] = fn_lin;
-  }
+  for (std::size_t c = 0; c < nc; ++c) slot_force<Bonds, Scatter>(C, c, x, bad, broken);
   bonds_broken_ += broken;
   if (bad != std::numeric_limits<long>::max()) {
     std::fill(acc_force_.begin(), acc_force_.end(), Vec3{});
     std::fill(acc_torque_.begin(), acc_torque_.end(), Vec3{});
-    const std::uint32_t i = C.i[bad], j = C.j[bad];
-    const double ri = bodies.radius[i], rj = bodies.radius[j];
-    const double overlap = ri + rj - norm(pos[j] - pos[i]);
-    std::ostringstream s;
-    s << "excessive overlap at step " << step_ << " (stage " << stage << "): bodies " << i
-      << " (radius " << ri << " m) and " << j << " (radius " << rj << " m) overlap by " << overlap
-      << " m, more than the limit " << overlap_limit(max_frac, ri, rj)
-      << " m (max_overlap_fraction " << max_frac
-      << " of the mean radius, at most twice that of the smaller radius); lower the timestep "
-         "safety factor, the loading speed or the servo gain, or raise "
-         "the contact stiffness";
-    throw DemError(DemError::Kind::Overlap, s.str());
+    throw_ball_overlap(bad);
   }
 }
 
@@ -413,15 +666,7 @@ void World::integrate() {
   const std::size_t n = bodies.size();
   const std::size_t nw = static_cast<std::size_t>(n_walls());
   const std::size_t n_blocks = (n + kBlock - 1) / kBlock;
-  const double dt = dt_;
-  const double alpha = settings.local_damping;
-  const Vec3 g = settings.gravity;
-  const bool gravity = norm2(g) > 0.0;
-  const BallContacts& C = contacts_;
-  const std::size_t n_planes = planes.size();
-  const PlaneWall* pl = planes.data();
-  const CylinderWall* cyl = cylinder ? &*cylinder : nullptr;
-  Bodies& B = bodies;
+  const BodyCtx x = body_ctx();
   double max_d2 = 0.0;
   long bad = std::numeric_limits<long>::max();
 
@@ -432,151 +677,198 @@ void World::integrate() {
     WallPartial* part = wall_partials_.data() + blk * std::max<std::size_t>(nw, 1);
     for (std::size_t w = 0; w < nw; ++w) part[w] = WallPartial{};
     const std::size_t b_end = std::min(n, (blk + 1) * kBlock);
-    for (std::size_t b = blk * kBlock; b < b_end; ++b) {
-      Vec3 f{}, t{};
-      if constexpr (Scatter) {
-        f = acc_force_[b];
-        t = acc_torque_[b];
-        acc_force_[b] = Vec3{};
-        acc_torque_[b] = Vec3{};
-      } else {
-        for (std::uint32_t e = C.adj_start[b]; e < C.adj_start[b + 1]; ++e) {
-          const std::uint32_t a = C.adj[e];
-          const double side = (a & 1u) ? 1.0 : -1.0;  // force is on j; i gets minus it
-          f += C.force[a >> 1] * side;
-          t += C.torque[a];
-        }
-      }
-      const Vec3 x = B.pos[b];
-      const double r = B.radius[b];
-      const Vec3 v = B.vel[b];
-      const Vec3 w = B.omega[b];
-      // Walls: the inward normal n_w, the gap, and the wall's velocity at the contact.
-      for (unsigned near = wall_near_[b]; near != 0; near &= near - 1) {
-        const std::size_t k = static_cast<std::size_t>(__builtin_ctz(near));
-        Vec3 nw_dir;
-        double gap;
-        double wall_speed;
-        const LinearLaw* law;
-        if (k < n_planes) {
-          nw_dir = pl[k].normal;
-          gap = dot(x - pl[k].point, nw_dir) - r;
-          wall_speed = pl[k].speed;
-          law = &pl[k].law;
-        } else {
-          const double dx = x.x - cyl->cx, dy = x.y - cyl->cy;
-          const double rho = std::sqrt(dx * dx + dy * dy);
-          gap = cyl->radius - rho - r;
-          if (gap >= 0.0) {
-            wall_shear_[b * nw + k] = Vec3{};
-            continue;
-          }
-          nw_dir = rho > 0.0 ? Vec3{-dx / rho, -dy / rho, 0.0} : Vec3{1.0, 0.0, 0.0};
-          wall_speed = cyl->speed;
-          law = &cyl->law;
-        }
-        if (gap >= 0.0) {
-          wall_shear_[b * nw + k] = Vec3{};
-          continue;
-        }
-        const double overlap = -gap;
-        if (overlap > settings.max_overlap_fraction * r) bad = std::min(bad, static_cast<long>(b));
-        const Springs s = ball_wall_springs(*law, r);
-        const Vec3 arm = nw_dir * (-(r - 0.5 * overlap));
-        const Vec3 vc = v + cross(w, arm) - nw_dir * wall_speed;
-        const double vn = dot(vc, nw_dir);
-        const Vec3 vt = vc - nw_dir * vn;
-        const double fn_lin = s.kn * overlap;
-        double fn_tot = fn_lin;
-        const double m = 1.0 / B.inv_mass[b];  // only for a touching wall
-        if (law->beta_n > 0.0) fn_tot -= 2.0 * law->beta_n * std::sqrt(m * s.kn) * vn;
-        Vec3 fs = rotate_into_plane(wall_shear_[b * nw + k], nw_dir, 0.0);
-        fs -= vt * (s.ks * dt);
-        const double fs_max = law->friction * fn_lin;
-        const double fs2 = norm2(fs);
-        bool sliding = false;
-        if (fs2 > fs_max * fs_max) {
-          fs = fs2 > 0.0 ? fs * (fs_max / std::sqrt(fs2)) : Vec3{};
-          sliding = true;
-        }
-        wall_shear_[b * nw + k] = fs;
-        Vec3 fb = nw_dir * fn_tot + fs;
-        if (law->beta_s > 0.0 && !sliding) fb -= vt * (2.0 * law->beta_s * std::sqrt(m * s.ks));
-        f += fb;
-        t += cross(arm, fb);
-        part[k].fn += fn_tot;
-        part[k].k += s.kn;
-        part[k].f -= fb;
-      }
-      const std::uint8_t flag = B.flags[b];
-      if constexpr (WithClumps) {
-        if (flag & kClumpMember) {  // integrate_clumps moves it (gravity acts on the clump)
-          B.force[b] = f;
-          B.torque[b] = t;
-          continue;
-        }
-      }
-      if (gravity) f += g * B.mass[b];
-      B.force[b] = f;
-      B.torque[b] = t;
-      Vec3 vn = v;
-      if (!(flag & kFixTranslation)) {
-        Vec3 fd = f;
-        if (alpha > 0.0) {
-          fd.x -= alpha * std::abs(f.x) * sgn(v.x);
-          fd.y -= alpha * std::abs(f.y) * sgn(v.y);
-          fd.z -= alpha * std::abs(f.z) * sgn(v.z);
-        }
-        vn = v + fd * (B.inv_mass[b] * dt);
-        B.vel[b] = vn;
-      }
-      const Vec3 xn = x + vn * dt;
-      B.pos[b] = xn;
-      if constexpr (Rotation) {
-        if (!(flag & kFixRotation)) {
-          Vec3 td = t;
-          if (alpha > 0.0) {
-            td.x -= alpha * std::abs(t.x) * sgn(w.x);
-            td.y -= alpha * std::abs(t.y) * sgn(w.y);
-            td.z -= alpha * std::abs(t.z) * sgn(w.z);
-          }
-          B.omega[b] = w + td * (B.inv_inertia[b] * dt);
-        }
-      }
-      if (!is_finite(xn) || !is_finite(vn)) bad = std::min(bad, static_cast<long>(b));
-      max_d2 = std::max(max_d2, norm2(xn - pos_at_rebuild_[b]));
-    }
+    for (std::size_t b = blk * kBlock; b < b_end; ++b)
+      integrate_body<Rotation, WithClumps, Scatter, false>(b, x, WallSink{part}, max_d2, bad);
   }
-  if (bad != std::numeric_limits<long>::max()) {
-    const std::size_t b = static_cast<std::size_t>(bad);
-    std::ostringstream s;
-    if (!is_finite(B.pos[b]) || !is_finite(B.vel[b])) {
-      s << "non-finite position or velocity at step " << step_ << " (stage " << stage << ") for "
-        << body_text(b, B)
-        << "; the run went unstable: lower the timestep safety factor or check the stiffnesses";
-      throw DemError(DemError::Kind::NonFinite, s.str());
-    }
-    s << "excessive wall overlap at step " << step_ << " (stage " << stage << ") for "
-      << body_text(b, B) << ", more than " << settings.max_overlap_fraction
-      << " of its radius; lower the wall speed, the servo gain or the timestep safety factor";
-    throw DemError(DemError::Kind::Overlap, s.str());
-  }
+  if (bad != std::numeric_limits<long>::max()) throw_body_bad(bad);
   if constexpr (WithClumps) max_d2 = std::max(max_d2, integrate_clumps(Rotation));
   max_disp_ = std::sqrt(max_d2);
+  sum_wall_blocks();
 }
 
-void World::update_walls() {
+void World::sum_wall_blocks() {
   const std::size_t n = bodies.size();
   const std::size_t nw = static_cast<std::size_t>(n_walls());
   const std::size_t n_blocks = (n + kBlock - 1) / kBlock;
+  wall_sums_.assign(nw, WallPartial{});
   for (std::size_t k = 0; k < nw; ++k) {
-    WallPartial sum;
+    WallPartial& sum = wall_sums_[k];
     for (std::size_t blk = 0; blk < n_blocks; ++blk) {
       const WallPartial& p = wall_partials_[blk * nw + k];
       sum.fn += p.fn;
       sum.k += p.k;
       sum.f += p.f;
     }
+  }
+}
+
+// The owned multi-thread step (sphere scenes). Thread t owns the bodies [body_begin[t],
+// body_begin[t+1]) and the slots whose i it owns (a contiguous range: slots are sorted by i).
+// A slot whose j belongs to a later thread "crosses". Each body sums its contact terms in slot
+// order, as on one thread, so the result is bitwise that of one thread:
+//  1. every thread computes its crossing slots and stores their force and moments;
+//  2. (barrier) each thread adds the crossing slots that reach its bodies from earlier
+//     threads (their slots precede all of its own), then runs its own slots in order,
+//     computing and scattering the rest and adding the stored i side of its crossing ones;
+//  3. (barrier: an overlap stops the step before anything moves) it integrates its bodies,
+//     storing wall contacts per (body, wall);
+//  4. after the region the wall sums are formed in the fixed-block order of integrate().
+template <bool Bonds, bool Rotation>
+void World::owned_step() {
+  const int nt = owned_.threads;
+  const SlotCtx sx = slot_ctx();
+  const BodyCtx bx = body_ctx();
+  BallContacts& C = contacts_;
+  const std::size_t nw = static_cast<std::size_t>(n_walls());
+  const long none = std::numeric_limits<long>::max();
+  owned_.bad_slot.assign(static_cast<std::size_t>(nt), none);
+  owned_.bad_body.assign(static_cast<std::size_t>(nt), none);
+  owned_.broken.assign(static_cast<std::size_t>(nt), 0);
+  owned_.max_d2.assign(static_cast<std::size_t>(nt), 0.0);
+  Vec3* acc_f = acc_force_.data();
+  Vec3* acc_t = acc_torque_.data();
+#pragma omp parallel num_threads(nt)
+  {
+    const std::size_t t = static_cast<std::size_t>(omp_get_thread_num());
+    long bad = none, broken = 0;
+    const std::vector<std::uint32_t>& cross = owned_.cross[t];
+    for (std::uint32_t c : cross) slot_force<Bonds, false>(C, c, sx, bad, broken);
+#pragma omp barrier
+    for (std::uint32_t c : owned_.incoming[t]) {
+      const std::uint32_t j = C.j[c];
+      acc_f[j] += C.force[c] * 1.0;
+      acc_t[j] += C.torque[2 * static_cast<std::size_t>(c) + 1];
+    }
+    std::size_t k = 0;
+    const std::size_t c_end = owned_.slot_begin[t + 1];
+    for (std::size_t c = owned_.slot_begin[t]; c < c_end; ++c) {
+      if (k < cross.size() && cross[k] == c) {
+        ++k;
+        const std::uint32_t i = C.i[c];
+        acc_f[i] += C.force[c] * -1.0;
+        acc_t[i] += C.torque[2 * c];
+      } else {
+        slot_force<Bonds, true>(C, c, sx, bad, broken);
+      }
+    }
+    owned_.bad_slot[t] = bad;
+    owned_.broken[t] = broken;
+#pragma omp barrier
+    long any_bad = none;
+    for (long v : owned_.bad_slot) any_bad = std::min(any_bad, v);
+    if (any_bad == none) {
+      double max_d2 = 0.0;
+      long bad_b = none;
+      const std::size_t b_end = owned_.body_begin[t + 1];
+      for (std::size_t b = owned_.body_begin[t]; b < b_end; ++b) {
+        WallSink sink;
+        const std::uint32_t slot = wall_slot_[b];
+        sink.hits = wall_hits_.data() + static_cast<std::size_t>(slot) * nw;
+        sink.touched = wall_touched_.data() + slot;
+        if (bx.wall_near[b] != 0)
+          integrate_body<Rotation, false, true, true>(b, bx, sink, max_d2, bad_b);
+        else
+          integrate_body<Rotation, false, true, false>(b, bx, WallSink{}, max_d2, bad_b);
+      }
+      owned_.bad_body[t] = bad_b;
+      owned_.max_d2[t] = max_d2;
+    }
+  }
+  long bad = none, bad_b = none;
+  double max_d2 = 0.0;
+  for (int t = 0; t < nt; ++t) {
+    bad = std::min(bad, owned_.bad_slot[t]);
+    bad_b = std::min(bad_b, owned_.bad_body[t]);
+    bonds_broken_ += owned_.broken[t];
+    max_d2 = std::max(max_d2, owned_.max_d2[t]);
+  }
+  if (bad != none) {
+    std::fill(acc_force_.begin(), acc_force_.end(), Vec3{});
+    std::fill(acc_torque_.begin(), acc_torque_.end(), Vec3{});
+    throw_ball_overlap(bad);
+  }
+  if (bad_b != none) throw_body_bad(bad_b);
+  max_disp_ = std::sqrt(max_d2);
+  // The wall sums, as integrate() forms them: per wall, a partial per block of kBlock bodies
+  // (bodies in order), then the partials in block order. Blocks without a touching body
+  // have zero partials, which leave the sums unchanged.
+  wall_sums_.assign(nw, WallPartial{});
+  WallPartial part[8];
+  std::size_t cur_blk = std::numeric_limits<std::size_t>::max();
+  auto flush = [&] {
+    for (std::size_t w = 0; w < nw; ++w) {
+      wall_sums_[w].fn += part[w].fn;
+      wall_sums_[w].k += part[w].k;
+      wall_sums_[w].f += part[w].f;
+      part[w] = WallPartial{};
+    }
+  };
+  for (std::size_t s = 0; s < wall_list_.size(); ++s) {
+    const std::uint8_t touched = wall_touched_[s];
+    if (touched == 0) continue;
+    const std::size_t blk = wall_list_[s] / kBlock;
+    if (blk != cur_blk) {
+      if (cur_blk != std::numeric_limits<std::size_t>::max()) flush();
+      cur_blk = blk;
+    }
+    const WallHit* h = wall_hits_.data() + s * nw;
+    for (unsigned m = touched; m != 0; m &= m - 1) {
+      const std::size_t w = static_cast<std::size_t>(__builtin_ctz(m));
+      part[w].fn += h[w].fn;
+      part[w].k += h[w].k;
+      part[w].f -= h[w].fb;
+    }
+  }
+  if (cur_blk != std::numeric_limits<std::size_t>::max()) flush();
+}
+
+// The owned partition for the current slots: body ranges balanced by bodies plus slots,
+// the crossing slots of each range, and the crossing slots that reach each range.
+void World::build_owned(int nt) {
+  const std::size_t n = bodies.size();
+  const BallContacts& C = contacts_;
+  const std::size_t nc = C.size();
+  const std::size_t T = static_cast<std::size_t>(nt);
+  owned_.threads = nt;
+  owned_.body_begin.assign(T + 1, n);
+  owned_.slot_begin.assign(T + 1, nc);
+  owned_.body_begin[0] = 0;
+  owned_.slot_begin[0] = 0;
+  // cost(b) = b + slots with i < b; range t starts at the first body whose cost reaches
+  // t / nt of the total.
+  const std::size_t total = n + nc;
+  std::size_t c = 0;
+  std::size_t t = 1;
+  for (std::size_t b = 0; b < n && t < T; ++b) {
+    while (c < nc && C.i[c] < b) ++c;
+    while (t < T && b + c >= (total * t) / T) {
+      owned_.body_begin[t] = b;
+      owned_.slot_begin[t] = c;
+      ++t;
+    }
+  }
+  owned_.cross.assign(T, {});
+  owned_.incoming.assign(T, {});
+  std::vector<std::uint32_t> owner_of(n);
+  for (std::size_t r = 0; r < T; ++r)
+    for (std::size_t b = owned_.body_begin[r]; b < owned_.body_begin[r + 1]; ++b)
+      owner_of[b] = static_cast<std::uint32_t>(r);
+  for (std::size_t r = 0; r < T; ++r) {
+    for (std::size_t s = owned_.slot_begin[r]; s < owned_.slot_begin[r + 1]; ++s) {
+      const std::uint32_t o = owner_of[C.j[s]];
+      if (o != r) {
+        owned_.cross[r].push_back(static_cast<std::uint32_t>(s));
+        owned_.incoming[o].push_back(static_cast<std::uint32_t>(s));
+      }
+    }
+  }
+  owned_.valid = true;
+}
+
+void World::update_walls() {
+  const std::size_t nw = static_cast<std::size_t>(n_walls());
+  for (std::size_t k = 0; k < nw; ++k) {
+    const WallPartial& sum = wall_sums_[k];
     if (k < planes.size()) {
       PlaneWall& w = planes[k];
       w.force = sum.f;
@@ -631,6 +923,7 @@ long World::install_bonds(double bond_gap) {
     search_.find_pairs(bodies.pos, bodies.radius, bond_gap * 1.01, pairs_, step_threads());
     if (!clumps.empty()) drop_clump_internal_pairs();
     contacts_.rebuild(pairs_, bodies.size());
+    owned_.valid = false;
     pos_at_rebuild_ = bodies.pos;
     max_disp_ = 0.0;
     update_wall_lists();

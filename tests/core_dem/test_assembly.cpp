@@ -98,13 +98,18 @@ TEST(Assembly, BitwiseIdenticalAtOneAndTwoThreads) {
     return w;
   };
   const World a = run(1);
-  const World b = run(2);
-  ASSERT_EQ(a.bodies.size(), b.bodies.size());
-  EXPECT_EQ(std::memcmp(a.bodies.pos.data(), b.bodies.pos.data(), sizeof(Vec3) * a.bodies.size()),
-            0);
-  EXPECT_EQ(std::memcmp(a.bodies.vel.data(), b.bodies.vel.data(), sizeof(Vec3) * a.bodies.size()),
-            0);
-  EXPECT_EQ(a.planes[5].normal_force, b.planes[5].normal_force);
+  for (int threads : {2, 3}) {  // 3: uneven body ranges and two range boundaries
+    const World b = run(threads);
+    ASSERT_EQ(a.bodies.size(), b.bodies.size());
+    EXPECT_EQ(
+        std::memcmp(a.bodies.pos.data(), b.bodies.pos.data(), sizeof(Vec3) * a.bodies.size()), 0)
+        << threads << " threads";
+    EXPECT_EQ(
+        std::memcmp(a.bodies.vel.data(), b.bodies.vel.data(), sizeof(Vec3) * a.bodies.size()), 0)
+        << threads << " threads";
+    EXPECT_EQ(a.planes[5].normal_force, b.planes[5].normal_force) << threads << " threads";
+    EXPECT_EQ(a.bonds_broken(), b.bonds_broken()) << threads << " threads";
+  }
   EXPECT_GT(a.bonds_broken() + a.bonds_intact(), 0);
 }
 

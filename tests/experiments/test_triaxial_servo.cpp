@@ -131,5 +131,33 @@ TEST(TriaxialServo, MaxOverlapFractionIsTheShearingGuard) {
   EXPECT_NE(res.failure.find("max_overlap_fraction 0.02"), std::string::npos) << res.failure;
 }
 
+// The engine's claim that results do not depend on the thread count (world.cpp: one thread
+// scatters in slot order; several run the owned step, whose per-body sums keep that order),
+// checked on the whole protocol: consolidation and shearing with the cylinder servo and the
+// platens, bonds installed and breaking. The reference is the one-thread run; 2 and 3
+// threads must give the same series bit for bit (3 threads make uneven body ranges).
+TEST(TriaxialServo, BitwiseTheSameAtOneTwoAndThreeThreads) {
+  auto run = [](int threads) {
+    Scene scene = testing::group_b();
+    scene.numerics.threads = threads;
+    return run_triaxial(scene, {.sigma_3 = 0.8e6, .stop_after_peak = true},
+                        testing::cached_specimen(scene));
+  };
+  const TriaxialResult one = run(1);
+  ASSERT_TRUE(one.ok) << one.failure;
+  ASSERT_GT(one.series.size(), 10u);
+  EXPECT_GT(one.summary.bonds_installed, 0);
+  for (int threads : {2, 3}) {
+    const TriaxialResult r = run(threads);
+    ASSERT_TRUE(r.ok) << r.failure;
+    EXPECT_EQ(r.summary.steps, one.summary.steps) << threads << " threads";
+    EXPECT_EQ(r.summary.bonds_broken, one.summary.bonds_broken) << threads << " threads";
+    EXPECT_TRUE(r.series.sigma_1 == one.series.sigma_1) << threads << " threads";
+    EXPECT_TRUE(r.series.sigma_3 == one.series.sigma_3) << threads << " threads";
+    EXPECT_TRUE(r.series.eps_v == one.series.eps_v) << threads << " threads";
+    EXPECT_TRUE(r.diagnostics.kinetic_energy == one.diagnostics.kinetic_energy) << threads << " threads";
+  }
+}
+
 }  // namespace
 }  // namespace demcal::exp

@@ -54,6 +54,21 @@ inline double overlap_limit(double fraction, double ri, double rj) {
   return fraction * (mean < 2.0 * rmin ? mean : 2.0 * rmin);
 }
 
+// Deterministic wall reductions: a partial sum {fn, k, f} of a wall's ball contacts, and
+// one ball's contact with a wall {fn, kn, force on the ball}.
+struct WallPartial {
+  double fn = 0, k = 0;
+  Vec3 f;
+};
+struct WallHit {
+  double fn = 0, k = 0;
+  Vec3 fb;
+};
+namespace detail {
+struct SlotCtx;
+struct BodyCtx;
+}  // namespace detail
+
 // Energy bookkeeping with real masses (J).
 struct Energies {
   double kinetic = 0.0;
@@ -166,12 +181,35 @@ class World {
   // skin / 2 (bodies and walls together cannot have closed a gap of skin by then).
   std::vector<std::uint8_t> wall_near_;
   std::vector<double> wall_at_rebuild_;  // plane offsets along their normal, then the radius
-  // Fixed-block partial sums for deterministic wall reductions: [block][wall] {fn, k, f}.
-  struct WallPartial {
-    double fn = 0, k = 0;
-    Vec3 f;
-  };
+  // Fixed-block partial sums for deterministic wall reductions: [block][wall] {fn, k, f},
+  // and the per-wall sums of the last step that update_walls reads.
   std::vector<WallPartial> wall_partials_;
+  std::vector<WallPartial> wall_sums_;
+  void sum_wall_blocks();
+  // The bodies near a wall (ascending), each body's index in that list, and per listed body
+  // its wall contacts of the step and a bit per wall touched (the owned step's store).
+  std::vector<std::uint32_t> wall_list_, wall_slot_;
+  std::vector<WallHit> wall_hits_;
+  std::vector<std::uint8_t> wall_touched_;
+  // The owned multi-thread step of sphere scenes (world.cpp, owned_step): per thread a body
+  // range, its slot range, its crossing slots (j owned by a later thread) and the crossing
+  // slots that reach its bodies; rebuilt with the slots.
+  struct Owned {
+    bool valid = false;
+    int threads = 0;
+    std::vector<std::size_t> body_begin, slot_begin;
+    std::vector<std::vector<std::uint32_t>> cross, incoming;
+    std::vector<long> bad_slot, bad_body, broken;
+    std::vector<double> max_d2;
+  };
+  Owned owned_;
+  void build_owned(int nt);
+  template <bool Bonds, bool Rotation>
+  void owned_step();
+  detail::SlotCtx slot_ctx();
+  detail::BodyCtx body_ctx();
+  [[noreturn]] void throw_ball_overlap(long bad);
+  [[noreturn]] void throw_body_bad(long bad);
   int step_threads() const;
   int n_walls() const { return static_cast<int>(planes.size()) + (cylinder ? 1 : 0); }
 };
