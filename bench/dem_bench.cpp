@@ -203,8 +203,8 @@ template <class Contacts>
 double slot_bytes(const Contacts& C) {
   double b = cap_bytes(C.i) + cap_bytes(C.j) + cap_bytes(C.shear) + cap_bytes(C.bonded) +
              cap_bytes(C.bond_fn) + cap_bytes(C.bond_fs) + cap_bytes(C.bond_mt) +
-             cap_bytes(C.bond_mb) + cap_bytes(C.force) + cap_bytes(C.fn) + cap_bytes(C.broke) +
-             cap_bytes(C.adj_start) + cap_bytes(C.adj);
+             cap_bytes(C.bond_mb) + cap_bytes(C.force) + cap_bytes(C.fn) + cap_bytes(C.broke);
+  if constexpr (requires { C.adj; }) b += cap_bytes(C.adj_start) + cap_bytes(C.adj);
   if constexpr (requires { C.torque_i; }) b += cap_bytes(C.torque_i) + cap_bytes(C.torque_j);
   if constexpr (requires { C.torque; }) b += cap_bytes(C.torque);
   if constexpr (requires { C.damp_n; }) b += cap_bytes(C.damp_n) + cap_bytes(C.damp_s);

@@ -23,7 +23,7 @@ void BallContacts::enable_bonds() {
   bond_mb.assign(n, Vec3{});
 }
 
-void BallContacts::rebuild(const std::vector<std::uint64_t>& pairs, std::size_t n_bodies) {
+void BallContacts::rebuild(const std::vector<std::uint64_t>& pairs) {
   const bool bonds = has_bonds();
   BallContacts next;
   const std::size_t old_n = size();
@@ -77,25 +77,10 @@ void BallContacts::rebuild(const std::vector<std::uint64_t>& pairs, std::size_t 
     bond_mb.swap(next.bond_mb);
   }
   resize_all(n, force);
-  resize_all(2 * n, torque);
   resize_all(n, damp_n);
   resize_all(n, damp_s);
   resize_all(n, fn);
   resize_all(n, broke);
-
-  adj_start.assign(n_bodies + 1, 0);
-  for (std::size_t c = 0; c < n; ++c) {
-    ++adj_start[i[c] + 1];
-    ++adj_start[j[c] + 1];
-  }
-  for (std::size_t k = 1; k <= n_bodies; ++k) adj_start[k] += adj_start[k - 1];
-  adj.resize(adj_start[n_bodies]);
-  std::vector<std::uint32_t> fill(adj_start.begin(), adj_start.end() - 1);
-  for (std::size_t c = 0; c < n; ++c) {
-    const auto slot = static_cast<std::uint32_t>(c);
-    adj[fill[i[c]]++] = slot << 1;
-    adj[fill[j[c]]++] = (slot << 1) | 1u;
-  }
 }
 
 }  // namespace demcal::dem

@@ -1,7 +1,8 @@
 // Time stepping of the World: rebuild when any body has moved half the skin, ball-ball forces
-// per slot (each computed once), a per-body pass that gathers them in slot order, adds wall
-// contacts, gravity and local damping and integrates (central differences), then the walls.
-// Every reduction runs in a fixed order, so results do not depend on the thread count.
+// per slot (each computed once) added onto their two bodies in slot order, a per-body pass
+// that adds wall contacts, gravity and local damping and integrates (central differences),
+// then the walls. Several threads run the owned step (owned_step), whose every sum keeps the
+// one-thread order, so results do not depend on the thread count.
 #include "demcal/dem/world.hpp"
 
 #include <omp.h>
@@ -98,16 +99,11 @@ void World::step_impl(long n) {
     // same additions, bitwise the same result) and the body pass skips the gather.
     const int nt = step_threads();
     if (nt == 1) {
-      ball_ball_forces<Bonds, true>();
-      integrate<Rotation, WithClumps, true>();
-    } else if constexpr (!WithClumps) {
-      if (!owned_.valid || owned_.threads != nt) build_owned(nt);
-      owned_step<Bonds, Rotation>();
+      ball_ball_forces<Bonds>();
+      integrate<Rotation, WithClumps>();
     } else {
-      // Clump members are moved by their clump after the body pass, so clump scenes keep
-      // the per-slot store and the gather.
-      ball_ball_forces<Bonds, false>();
-      integrate<Rotation, WithClumps, false>();
+      if (!owned_.valid || owned_.threads != nt) build_owned(nt);
+      owned_step<Bonds, Rotation, WithClumps>();
     }
     update_walls();
     ++step_;
@@ -126,7 +122,7 @@ void World::rebuild() {
   }
   search_.find_pairs(bodies.pos, bodies.radius, skin_, pairs_, step_threads());
   if (!clumps.empty()) drop_clump_internal_pairs();
-  contacts_.rebuild(pairs_, n);
+  contacts_.rebuild(pairs_);
   owned_.valid = false;
   acc_force_.assign(n, Vec3{});
   acc_torque_.assign(n, Vec3{});
@@ -296,10 +292,11 @@ struct SlotCtx {
 
 // One ball-ball slot: its force and moments from the pair's state and history. Scatter adds
 // them onto the two bodies' sums (slot order is each body's summation order); otherwise the
-// moments are stored per slot (force is stored either way) for a later, ordered addition.
+// moments on i and j go to tq[0], tq[1] (the force is stored in the slot either way) for a
+// later, ordered addition.
 template <bool Bonds, bool Scatter>
 [[gnu::always_inline]] inline void slot_force(BallContacts& C, std::size_t c, const SlotCtx& x,
-                                              long& bad, long& broken) {
+                                              long& bad, long& broken, Vec3* tq = nullptr) {
   const std::uint32_t i = C.i[c], j = C.j[c];
   const Vec3 d = x.pos[j] - x.pos[i];
   const double dist2 = norm2(d);
@@ -317,12 +314,9 @@ template <bool Bonds, bool Scatter>
     if (Bonds || C.fn[c] != 0.0) {
       C.shear[c] = Vec3{};
       C.force[c] = Vec3{};
-      if constexpr (!Scatter) {
-        C.torque[2 * c] = Vec3{};
-        C.torque[2 * c + 1] = Vec3{};
-      }
       C.fn[c] = 0.0;
     }
+    if constexpr (!Scatter) tq[0] = tq[1] = Vec3{};
     return;
   }
   const double dist = std::sqrt(dist2);
@@ -402,8 +396,8 @@ template <bool Bonds, bool Scatter>
     x.acc_f[j] += f * 1.0;
     x.acc_t[j] += t_j;
   } else {
-    C.torque[2 * c] = t_i;
-    C.torque[2 * c + 1] = t_j;
+    tq[0] = t_i;
+    tq[1] = t_j;
   }
   C.fn[c] = fn_lin;
 }
@@ -411,7 +405,6 @@ template <bool Bonds, bool Scatter>
 // What the body pass reads and writes, gathered once per step.
 struct BodyCtx {
   Bodies* B;
-  const BallContacts* C;
   Vec3* acc_f;
   Vec3* acc_t;
   const PlaneWall* pl;
@@ -434,27 +427,16 @@ struct WallSink {
   std::uint8_t* touched = nullptr;
 };
 
-// One body: its contact sums (scattered into acc, or gathered from the slots in slot
-// order), wall contacts, gravity, local damping, and the central-difference update.
-template <bool Rotation, bool WithClumps, bool Scatter, bool Hits>
+// One body: its contact sums (added into acc in slot order, consumed and zeroed here), wall
+// contacts, gravity, local damping, and the central-difference update.
+template <bool Rotation, bool WithClumps, bool Hits>
 [[gnu::always_inline]] inline void integrate_body(std::size_t b, const BodyCtx& x, WallSink sink,
                                                   double& max_d2, long& bad) {
   Bodies& B = *x.B;
-  Vec3 f{}, t{};
-  if constexpr (Scatter) {
-    f = x.acc_f[b];
-    t = x.acc_t[b];
-    x.acc_f[b] = Vec3{};
-    x.acc_t[b] = Vec3{};
-  } else {
-    const BallContacts& C = *x.C;
-    for (std::uint32_t e = C.adj_start[b]; e < C.adj_start[b + 1]; ++e) {
-      const std::uint32_t a = C.adj[e];
-      const double side = (a & 1u) ? 1.0 : -1.0;  // force is on j; i gets minus it
-      f += C.force[a >> 1] * side;
-      t += C.torque[a];
-    }
-  }
+  const Vec3 f0 = x.acc_f[b], t0 = x.acc_t[b];
+  x.acc_f[b] = Vec3{};
+  x.acc_t[b] = Vec3{};
+  Vec3 f = f0, t = t0;
   const Vec3 pos = B.pos[b];
   const double r = B.radius[b];
   const Vec3 v = B.vel[b];
@@ -591,7 +573,6 @@ SlotCtx World::slot_ctx() {
 BodyCtx World::body_ctx() {
   BodyCtx x{};
   x.B = &bodies;
-  x.C = &contacts_;
   x.acc_f = acc_force_.data();
   x.acc_t = acc_torque_.data();
   x.pl = planes.data();
@@ -642,17 +623,16 @@ void World::throw_body_bad(long bad) {
   throw DemError(DemError::Kind::Overlap, s.str());
 }
 
-template <bool Bonds, bool Scatter>
+// One thread: every slot in order, scattered (no parallel region: even a one-thread team
+// costs).
+template <bool Bonds>
 void World::ball_ball_forces() {
   const std::size_t nc = contacts_.size();
   const SlotCtx x = slot_ctx();
   BallContacts& C = contacts_;
   long bad = std::numeric_limits<long>::max();
   long broken = 0;
-  const int nt = step_threads();
-#pragma omp parallel for if (!Scatter) num_threads(nt) schedule(static) reduction(min : bad) \
-    reduction(+ : broken)
-  for (std::size_t c = 0; c < nc; ++c) slot_force<Bonds, Scatter>(C, c, x, bad, broken);
+  for (std::size_t c = 0; c < nc; ++c) slot_force<Bonds, true>(C, c, x, bad, broken);
   bonds_broken_ += broken;
   if (bad != std::numeric_limits<long>::max()) {
     std::fill(acc_force_.begin(), acc_force_.end(), Vec3{});
@@ -661,7 +641,7 @@ void World::ball_ball_forces() {
   }
 }
 
-template <bool Rotation, bool WithClumps, bool Scatter>
+template <bool Rotation, bool WithClumps>
 void World::integrate() {
   const std::size_t n = bodies.size();
   const std::size_t nw = static_cast<std::size_t>(n_walls());
@@ -670,15 +650,12 @@ void World::integrate() {
   double max_d2 = 0.0;
   long bad = std::numeric_limits<long>::max();
 
-  const int nt = step_threads();
-#pragma omp parallel for if (!Scatter) num_threads(nt) schedule(static) reduction(max : max_d2) \
-    reduction(min : bad)
   for (std::size_t blk = 0; blk < n_blocks; ++blk) {
     WallPartial* part = wall_partials_.data() + blk * std::max<std::size_t>(nw, 1);
     for (std::size_t w = 0; w < nw; ++w) part[w] = WallPartial{};
     const std::size_t b_end = std::min(n, (blk + 1) * kBlock);
     for (std::size_t b = blk * kBlock; b < b_end; ++b)
-      integrate_body<Rotation, WithClumps, Scatter, false>(b, x, WallSink{part}, max_d2, bad);
+      integrate_body<Rotation, WithClumps, false>(b, x, WallSink{part}, max_d2, bad);
   }
   if (bad != std::numeric_limits<long>::max()) throw_body_bad(bad);
   if constexpr (WithClumps) max_d2 = std::max(max_d2, integrate_clumps(Rotation));
@@ -713,7 +690,7 @@ void World::sum_wall_blocks() {
 //  3. (barrier: an overlap stops the step before anything moves) it integrates its bodies,
 //     storing wall contacts per (body, wall);
 //  4. after the region the wall sums are formed in the fixed-block order of integrate().
-template <bool Bonds, bool Rotation>
+template <bool Bonds, bool Rotation, bool WithClumps>
 void World::owned_step() {
   const int nt = owned_.threads;
   const SlotCtx sx = slot_ctx();
@@ -732,21 +709,23 @@ void World::owned_step() {
     const std::size_t t = static_cast<std::size_t>(omp_get_thread_num());
     long bad = none, broken = 0;
     const std::vector<std::uint32_t>& cross = owned_.cross[t];
-    for (std::uint32_t c : cross) slot_force<Bonds, false>(C, c, sx, bad, broken);
+    Vec3* tq = owned_.cross_torque.data() + 2 * owned_.cross_offset[t];
+    for (std::size_t k = 0; k < cross.size(); ++k)
+      slot_force<Bonds, false>(C, cross[k], sx, bad, broken, tq + 2 * k);
 #pragma omp barrier
-    for (std::uint32_t c : owned_.incoming[t]) {
-      const std::uint32_t j = C.j[c];
-      acc_f[j] += C.force[c] * 1.0;
-      acc_t[j] += C.torque[2 * static_cast<std::size_t>(c) + 1];
+    for (const Owned::Incoming& in : owned_.incoming[t]) {
+      const std::uint32_t j = C.j[in.slot];
+      acc_f[j] += C.force[in.slot] * 1.0;
+      acc_t[j] += owned_.cross_torque[2 * static_cast<std::size_t>(in.cross) + 1];
     }
     std::size_t k = 0;
     const std::size_t c_end = owned_.slot_begin[t + 1];
     for (std::size_t c = owned_.slot_begin[t]; c < c_end; ++c) {
       if (k < cross.size() && cross[k] == c) {
-        ++k;
         const std::uint32_t i = C.i[c];
         acc_f[i] += C.force[c] * -1.0;
-        acc_t[i] += C.torque[2 * c];
+        acc_t[i] += tq[2 * k];
+        ++k;
       } else {
         slot_force<Bonds, true>(C, c, sx, bad, broken);
       }
@@ -766,9 +745,9 @@ void World::owned_step() {
         sink.hits = wall_hits_.data() + static_cast<std::size_t>(slot) * nw;
         sink.touched = wall_touched_.data() + slot;
         if (bx.wall_near[b] != 0)
-          integrate_body<Rotation, false, true, true>(b, bx, sink, max_d2, bad_b);
+          integrate_body<Rotation, WithClumps, true>(b, bx, sink, max_d2, bad_b);
         else
-          integrate_body<Rotation, false, true, false>(b, bx, WallSink{}, max_d2, bad_b);
+          integrate_body<Rotation, WithClumps, false>(b, bx, WallSink{}, max_d2, bad_b);
       }
       owned_.bad_body[t] = bad_b;
       owned_.max_d2[t] = max_d2;
@@ -788,6 +767,8 @@ void World::owned_step() {
     throw_ball_overlap(bad);
   }
   if (bad_b != none) throw_body_bad(bad_b);
+  // Clump members were only given their sums above; their clumps move them now.
+  if constexpr (WithClumps) max_d2 = std::max(max_d2, integrate_clumps(Rotation));
   max_disp_ = std::sqrt(max_d2);
   // The wall sums, as integrate() forms them: per wall, a partial per block of kBlock bodies
   // (bodies in order), then the partials in block order. Blocks without a touching body
@@ -853,15 +834,20 @@ void World::build_owned(int nt) {
   for (std::size_t r = 0; r < T; ++r)
     for (std::size_t b = owned_.body_begin[r]; b < owned_.body_begin[r + 1]; ++b)
       owner_of[b] = static_cast<std::uint32_t>(r);
+  owned_.cross_offset.assign(T + 1, 0);
+  std::uint32_t n_cross = 0;
   for (std::size_t r = 0; r < T; ++r) {
+    owned_.cross_offset[r] = n_cross;
     for (std::size_t s = owned_.slot_begin[r]; s < owned_.slot_begin[r + 1]; ++s) {
       const std::uint32_t o = owner_of[C.j[s]];
       if (o != r) {
         owned_.cross[r].push_back(static_cast<std::uint32_t>(s));
-        owned_.incoming[o].push_back(static_cast<std::uint32_t>(s));
+        owned_.incoming[o].push_back({static_cast<std::uint32_t>(s), n_cross++});
       }
     }
   }
+  owned_.cross_offset[T] = n_cross;
+  owned_.cross_torque.assign(2 * static_cast<std::size_t>(n_cross), Vec3{});
   owned_.valid = true;
 }
 
@@ -922,7 +908,7 @@ long World::install_bonds(double bond_gap) {
   if (bond_gap >= skin_) {
     search_.find_pairs(bodies.pos, bodies.radius, bond_gap * 1.01, pairs_, step_threads());
     if (!clumps.empty()) drop_clump_internal_pairs();
-    contacts_.rebuild(pairs_, bodies.size());
+    contacts_.rebuild(pairs_);
     owned_.valid = false;
     pos_at_rebuild_ = bodies.pos;
     max_disp_ = 0.0;

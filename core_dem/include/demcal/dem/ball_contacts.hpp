@@ -1,6 +1,6 @@
 // Ball-ball contact slots as flat arrays: one slot per candidate pair from the neighbour
 // search (plus every bonded pair), with the contact history (shear force, bond state) that
-// must survive list rebuilds, and the per-step outputs the gather step reads.
+// must survive list rebuilds, and the per-step outputs (force, normal force, broken bonds).
 #pragma once
 
 #include <cstdint>
@@ -22,23 +22,17 @@ struct BallContacts {
   std::vector<Vec3> bond_mb;    // bending moment on j
   // Outputs of the last step.
   std::vector<Vec3> force;  // total force on j (on i: minus this)
-  // Total moments, two per slot: [2c] on i, [2c + 1] on j, so an adjacency entry
-  // (slot << 1 | side) indexes its body's moment directly (branch-free gather).
-  std::vector<Vec3> torque;
   // Dashpot coefficients per slot, 2 beta sqrt(m_eff k) (N s/m), set by World at rebuild.
   std::vector<double> damp_n, damp_s;
   std::vector<double> fn;           // linear normal force (0 when not touching)
   std::vector<std::uint8_t> broke;  // set in the step a bond broke
 
-  // Per-body adjacency for the fixed-order gather: entries (slot << 1 | side), side 1 = j.
-  std::vector<std::uint32_t> adj_start, adj;
-
   bool has_bonds() const { return !bonded.empty(); }
   std::size_t size() const { return i.size(); }
 
   // Replaces the slots by `pairs` (sorted keys) plus every still-bonded old pair, carrying
-  // history over for pairs present before. Rebuilds the adjacency for n_bodies.
-  void rebuild(const std::vector<std::uint64_t>& pairs, std::size_t n_bodies);
+  // history over for pairs present before.
+  void rebuild(const std::vector<std::uint64_t>& pairs);
 
   void enable_bonds();
 };

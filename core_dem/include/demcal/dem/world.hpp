@@ -142,9 +142,9 @@ class World {
   void update_timestep();
   void update_wall_lists();
   void update_slot_damping();
-  template <bool Bonds, bool Scatter>
+  template <bool Bonds>
   void ball_ball_forces();
-  template <bool Rotation, bool WithClumps, bool Scatter>
+  template <bool Rotation, bool WithClumps>
   void integrate();
   // Sums member forces and torques onto each clump (member order), integrates the clumps
   // (orientation in the principal frame) and moves their members. Returns the largest
@@ -198,13 +198,19 @@ class World {
     bool valid = false;
     int threads = 0;
     std::vector<std::size_t> body_begin, slot_begin;
-    std::vector<std::vector<std::uint32_t>> cross, incoming;
+    std::vector<std::vector<std::uint32_t>> cross;  // slots, ascending
+    struct Incoming {
+      std::uint32_t slot, cross;  // the slot and its index in cross_torque / 2
+    };
+    std::vector<std::vector<Incoming>> incoming;  // ascending by slot
+    std::vector<std::uint32_t> cross_offset;     // thread t's crossings start here
+    std::vector<Vec3> cross_torque;              // per crossing: moment on i, on j
     std::vector<long> bad_slot, bad_body, broken;
     std::vector<double> max_d2;
   };
   Owned owned_;
   void build_owned(int nt);
-  template <bool Bonds, bool Rotation>
+  template <bool Bonds, bool Rotation, bool WithClumps>
   void owned_step();
   detail::SlotCtx slot_ctx();
   detail::BodyCtx body_ctx();
