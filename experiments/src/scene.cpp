@@ -229,7 +229,7 @@ Scene load_scene(const std::string& file, const std::map<std::string, std::strin
     throw io::ConfigError(file + ": YAML syntax error: " + e.what());
   }
   YAML::Node copy = YAML::Clone(doc);
-  for (const auto& [path, value] : overrides) io::set_scalar_by_path(copy, path, value);
+  for (const auto& [path, value] : overrides) io::set_or_add_scalar_by_path(copy, path, value);
   std::string root = default_config_root();
   // A scene under <root>/scenes/ finds its gradings beside it.
   const std::filesystem::path p = std::filesystem::absolute(file);

@@ -53,7 +53,31 @@ YAML::Node walk(const YAML::Node& root, const std::string& path, std::string* er
   return node;
 }
 
+// Writes `value` at segments[i..], adding the keys that are missing.
+void put(YAML::Node node, const std::vector<std::string>& segments, std::size_t i,
+         const std::string& value) {
+  if (i + 1 == segments.size()) {
+    node[segments[i]] = value;
+    return;
+  }
+  put(node[segments[i]], segments, i + 1, value);
+}
+
 }  // namespace
+
+void set_or_add_scalar_by_path(YAML::Node& root, const std::string& dotted_path,
+                               const std::string& value) {
+  if (has_path(root, dotted_path)) {
+    set_scalar_by_path(root, dotted_path, value);
+    return;
+  }
+  const std::vector<std::string> segments = split_yaml_path(dotted_path);
+  for (const std::string& s : segments)
+    if (s.starts_with("["))
+      throw ConfigError("no value at \"" + dotted_path +
+                        "\" to override (list items are not added)");
+  put(root, segments, 0, value);
+}
 
 std::vector<std::string> split_yaml_path(const std::string& dotted_path) {
   std::vector<std::string> out;

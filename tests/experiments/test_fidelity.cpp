@@ -278,15 +278,17 @@ TEST(FidelityTally, ParetoFrontByHandAndAgainstTheSweep) {
 }
 
 TEST(FidelityStudy, TheShippedStudyParses) {
-  // configs/studies/fidelity.yaml: the standard reference over seeds 1 2, the others over
-  // 1 2 3, every setting's scene built (load_study builds them).
+  // configs/studies/fidelity.yaml: the standard reference over seeds 1 2, fast over 1 2 3,
+  // the ci settings over 1..6, every setting's scene built (load_study builds them).
   const Study st = load_study(std::string(DEMCAL_SOURCE_DIR) + "/configs/studies/fidelity.yaml");
   const Setting& ref = st.settings[st.reference];
   EXPECT_EQ(ref.level, "standard");
   EXPECT_EQ(ref.seeds, (std::vector<long>{1, 2}));
   for (const Setting& s : st.settings)
     if (!s.reference) {
-      EXPECT_EQ(s.seeds, (std::vector<long>{1, 2, 3})) << s.label;
+      const std::vector<long> want =
+          s.level == "fast" ? std::vector<long>{1, 2, 3} : std::vector<long>{1, 2, 3, 4, 5, 6};
+      EXPECT_EQ(s.seeds, want) << s.label;
     }
   EXPECT_EQ(st.pressures, (std::vector<double>{0.2e6, 0.8e6, 1.6e6}));
 }

@@ -67,15 +67,25 @@ TEST(TriaxialProtocol, BadSceneOverridesReportEveryPath) {
   }
 }
 
-// Reference: set_scalar_by_path's contract; an override of a path the scene lacks is an
-// error naming it (overrides never add keys).
+// Reference: load_scene's contract; an override adds a key the file does not write, and the
+// scene parser refuses a key it does not know, naming it.
 TEST(TriaxialProtocol, OverrideOfUnknownPathIsRefused) {
   try {
     testing::group_b({{"materials.ball_ball.stiffnes", "1"}});
     FAIL() << "expected io::ConfigError";
   } catch (const io::ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("stiffnes"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("materials.ball_ball.stiffnes"), std::string::npos)
+        << e.what();
   }
+}
+
+// The shipped scene writes neither protocol.inertial_number nor numerics.max_overlap_fraction;
+// an override (triaxial --set, a study's set:) adds them and the parser reads them.
+TEST(TriaxialProtocol, OverrideAddsAKeyTheSceneDoesNotWrite) {
+  const Scene s = testing::group_b(
+      {{"protocol.inertial_number", "5e-3"}, {"numerics.max_overlap_fraction", "0.9"}});
+  EXPECT_EQ(s.protocol.inertial_number, 5e-3);
+  EXPECT_EQ(s.numerics.max_overlap_fraction, 0.9);
 }
 
 }  // namespace

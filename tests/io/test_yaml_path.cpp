@@ -56,5 +56,19 @@ TEST(YamlPath, MissingPathsThrow) {
   EXPECT_EQ(split_yaml_path("a.b[2].c"), (std::vector<std::string>{"a", "b", "[2]", "c"}));
 }
 
+// set_or_add_scalar_by_path: an existing scalar changes in place, a missing key is added with
+// the maps on its way, a list item is never added.
+TEST(YamlPath, SetOrAddAddsMissingKeysButNotListItems) {
+  YAML::Node doc = YAML::Load(kDoc);
+  set_or_add_scalar_by_path(doc, "materials.ball_ball.friction", "0.42");
+  set_or_add_scalar_by_path(doc, "materials.ball_ball.kappa", "1.5");
+  set_or_add_scalar_by_path(doc, "numerics.threads", "2");
+  EXPECT_EQ(get_scalar_by_path(doc, "materials.ball_ball.friction"), "0.42");
+  EXPECT_EQ(get_scalar_by_path(doc, "materials.ball_ball.kappa"), "1.5");
+  EXPECT_EQ(get_scalar_by_path(doc, "numerics.threads"), "2");
+  EXPECT_THROW(set_or_add_scalar_by_path(doc, "stages[5].rate", "1 /s"), ConfigError);
+  EXPECT_FALSE(has_path(doc, "stages[5]"));
+}
+
 }  // namespace
 }  // namespace demcal::io

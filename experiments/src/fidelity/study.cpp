@@ -19,29 +19,6 @@ namespace {
 const std::vector<std::string> kOwnedPaths{"specimen.fidelity", "numerics.seed",
                                            "numerics.threads"};
 
-// Writes `value` at `path`, adding the key (and missing maps on the way) when the scene file
-// does not write it: the scene parser then rejects a key it does not know, with its path.
-void put(YAML::Node node, const std::vector<std::string>& segments, std::size_t i,
-         const std::string& value) {
-  if (i + 1 == segments.size()) {
-    node[segments[i]] = value;
-    return;
-  }
-  put(node[segments[i]], segments, i + 1, value);
-}
-
-void apply(YAML::Node& doc, const std::string& path, const std::string& value) {
-  if (io::has_path(doc, path)) {
-    io::set_scalar_by_path(doc, path, value);
-    return;
-  }
-  const std::vector<std::string> segments = io::split_yaml_path(path);
-  for (const std::string& s : segments)
-    if (s.starts_with("["))
-      throw io::ConfigError("no value at \"" + path + "\" to override (list items are not added)");
-  put(doc, segments, 0, value);
-}
-
 // As load_scene: a scene under <root>/scenes/ finds its gradings beside it.
 std::string config_root_of(const std::string& scene_file) {
   const std::filesystem::path p = std::filesystem::absolute(scene_file);
@@ -76,10 +53,10 @@ Scene setting_scene(const Study& study, const Setting& setting, long seed, int t
   } catch (const YAML::Exception& e) {
     throw io::ConfigError(study.scene_file + ": YAML syntax error: " + e.what());
   }
-  for (const auto& [path, value] : setting.overrides) apply(doc, path, value);
-  apply(doc, "specimen.fidelity", setting.level);
-  apply(doc, "numerics.seed", std::to_string(seed));
-  apply(doc, "numerics.threads", std::to_string(threads));
+  for (const auto& [path, value] : setting.overrides) io::set_or_add_scalar_by_path(doc, path, value);
+  io::set_or_add_scalar_by_path(doc, "specimen.fidelity", setting.level);
+  io::set_or_add_scalar_by_path(doc, "numerics.seed", std::to_string(seed));
+  io::set_or_add_scalar_by_path(doc, "numerics.threads", std::to_string(threads));
   return parse_scene(doc, study.scene_file, config_root_of(study.scene_file));
 }
 

@@ -117,7 +117,9 @@ struct Scene {
 Scene parse_scene(const YAML::Node& document, const std::string& source_name,
                   const std::string& config_root);
 
-// Loads a scene file, applying overrides {dotted path -> scalar text} to a copy first.
+// Loads a scene file, applying overrides {dotted path -> scalar text} to a copy first. A key
+// the file does not write is added (io::set_or_add_scalar_by_path); the parser then rejects
+// one it does not know, with its path.
 Scene load_scene(const std::string& file, const std::map<std::string, std::string>& overrides = {});
 
 // The fidelity levels shipped with demcal, by name (ci, fast, standard, high, full).

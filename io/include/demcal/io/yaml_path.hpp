@@ -14,6 +14,12 @@ namespace demcal::io {
 // YAML::Node copies share data: apply overrides to YAML::Clone(document), not to a copy.
 void set_scalar_by_path(YAML::Node& root, const std::string& dotted_path, const std::string& value);
 
+// As set_scalar_by_path, but a missing key (and missing maps on the way) is added. List items
+// are never added (ConfigError). For documents whose parser rejects keys it does not know, so
+// a misspelt path still fails there, with its path (the scene parser does).
+void set_or_add_scalar_by_path(YAML::Node& root, const std::string& dotted_path,
+                               const std::string& value);
+
 // The scalar text at `dotted_path`; throws ConfigError if absent or not a scalar.
 std::string get_scalar_by_path(const YAML::Node& root, const std::string& dotted_path);
 
