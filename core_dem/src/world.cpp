@@ -45,6 +45,9 @@ std::string body_text(std::size_t b, const Bodies& bodies) {
 }  // namespace
 
 int World::step_threads() const {
+  // Inside a parallel region that cannot nest (a loop over tests, say) a region gets one
+  // thread, and the one-thread path is the faster way to use it.
+  if (omp_in_parallel() && omp_get_active_level() >= omp_get_max_active_levels()) return 1;
   if (settings.threads > 0) return settings.threads;
   if (bodies.size() < WorldSettings::kSerialBelow) return 1;
   return omp_get_max_threads();
@@ -704,53 +707,69 @@ void World::owned_step() {
   owned_.max_d2.assign(static_cast<std::size_t>(nt), 0.0);
   Vec3* acc_f = acc_force_.data();
   Vec3* acc_t = acc_torque_.data();
+  // The team may be smaller than nt (a nested region, e.g. inside a parallel loop over tests,
+  // gets one thread): each thread then takes ranges tid, tid + team, ...
 #pragma omp parallel num_threads(nt)
   {
-    const std::size_t t = static_cast<std::size_t>(omp_get_thread_num());
-    long bad = none, broken = 0;
-    const std::vector<std::uint32_t>& cross = owned_.cross[t];
-    Vec3* tq = owned_.cross_torque.data() + 2 * owned_.cross_offset[t];
-    for (std::size_t k = 0; k < cross.size(); ++k)
-      slot_force<Bonds, false>(C, cross[k], sx, bad, broken, tq + 2 * k);
+    const std::size_t tid = static_cast<std::size_t>(omp_get_thread_num());
+    const std::size_t team = static_cast<std::size_t>(omp_get_num_threads());
+    const std::size_t T = static_cast<std::size_t>(nt);
+    for (std::size_t t = tid; t < T; t += team) {
+      long bad = none, broken = 0;
+      const std::vector<std::uint32_t>& cross = owned_.cross[t];
+      Vec3* tq = owned_.cross_torque.data() + 2 * owned_.cross_offset[t];
+      for (std::size_t k = 0; k < cross.size(); ++k)
+        slot_force<Bonds, false>(C, cross[k], sx, bad, broken, tq + 2 * k);
+      owned_.bad_slot[t] = bad;
+      owned_.broken[t] = broken;
+    }
 #pragma omp barrier
-    for (const Owned::Incoming& in : owned_.incoming[t]) {
-      const std::uint32_t j = C.j[in.slot];
-      acc_f[j] += C.force[in.slot] * 1.0;
-      acc_t[j] += owned_.cross_torque[2 * static_cast<std::size_t>(in.cross) + 1];
-    }
-    std::size_t k = 0;
-    const std::size_t c_end = owned_.slot_begin[t + 1];
-    for (std::size_t c = owned_.slot_begin[t]; c < c_end; ++c) {
-      if (k < cross.size() && cross[k] == c) {
-        const std::uint32_t i = C.i[c];
-        acc_f[i] += C.force[c] * -1.0;
-        acc_t[i] += tq[2 * k];
-        ++k;
-      } else {
-        slot_force<Bonds, true>(C, c, sx, bad, broken);
+    for (std::size_t t = tid; t < T; t += team) {
+      long bad = owned_.bad_slot[t], broken = owned_.broken[t];
+      const std::vector<std::uint32_t>& cross = owned_.cross[t];
+      const Vec3* tq = owned_.cross_torque.data() + 2 * owned_.cross_offset[t];
+      for (const Owned::Incoming& in : owned_.incoming[t]) {
+        const std::uint32_t j = C.j[in.slot];
+        acc_f[j] += C.force[in.slot] * 1.0;
+        acc_t[j] += owned_.cross_torque[2 * static_cast<std::size_t>(in.cross) + 1];
       }
+      std::size_t k = 0;
+      const std::size_t c_end = owned_.slot_begin[t + 1];
+      for (std::size_t c = owned_.slot_begin[t]; c < c_end; ++c) {
+        if (k < cross.size() && cross[k] == c) {
+          const std::uint32_t i = C.i[c];
+          acc_f[i] += C.force[c] * -1.0;
+          acc_t[i] += tq[2 * k];
+          ++k;
+        } else {
+          slot_force<Bonds, true>(C, c, sx, bad, broken);
+        }
+      }
+      owned_.bad_slot[t] = bad;
+      owned_.broken[t] = broken;
     }
-    owned_.bad_slot[t] = bad;
-    owned_.broken[t] = broken;
 #pragma omp barrier
     long any_bad = none;
     for (long v : owned_.bad_slot) any_bad = std::min(any_bad, v);
     if (any_bad == none) {
-      double max_d2 = 0.0;
-      long bad_b = none;
-      const std::size_t b_end = owned_.body_begin[t + 1];
-      for (std::size_t b = owned_.body_begin[t]; b < b_end; ++b) {
-        WallSink sink;
-        const std::uint32_t slot = wall_slot_[b];
-        sink.hits = wall_hits_.data() + static_cast<std::size_t>(slot) * nw;
-        sink.touched = wall_touched_.data() + slot;
-        if (bx.wall_near[b] != 0)
-          integrate_body<Rotation, WithClumps, true>(b, bx, sink, max_d2, bad_b);
-        else
-          integrate_body<Rotation, WithClumps, false>(b, bx, WallSink{}, max_d2, bad_b);
+      for (std::size_t t = tid; t < T; t += team) {
+        double max_d2 = 0.0;
+        long bad_b = none;
+        const std::size_t b_end = owned_.body_begin[t + 1];
+        for (std::size_t b = owned_.body_begin[t]; b < b_end; ++b) {
+          if (bx.wall_near[b] != 0) {
+            const std::uint32_t slot = wall_slot_[b];
+            WallSink sink;
+            sink.hits = wall_hits_.data() + static_cast<std::size_t>(slot) * nw;
+            sink.touched = wall_touched_.data() + slot;
+            integrate_body<Rotation, WithClumps, true>(b, bx, sink, max_d2, bad_b);
+          } else {
+            integrate_body<Rotation, WithClumps, false>(b, bx, WallSink{}, max_d2, bad_b);
+          }
+        }
+        owned_.bad_body[t] = bad_b;
+        owned_.max_d2[t] = max_d2;
       }
-      owned_.bad_body[t] = bad_b;
-      owned_.max_d2[t] = max_d2;
     }
   }
   long bad = none, bad_b = none;

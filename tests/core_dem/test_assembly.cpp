@@ -6,6 +6,7 @@
 
 #include <cstring>
 #include <random>
+#include <vector>
 
 #include "scene_helpers.hpp"
 
@@ -76,6 +77,34 @@ TEST(Assembly, ServoWallReachesAndHoldsTargetStress) {
     worst = std::max(worst, std::abs(w.planes[5].stress / 1e5 - 1.0));
   }
   EXPECT_LT(worst, 5e-3);
+}
+
+// The scene of the thread-count test below, run for `steps` steps.
+World bonded_box(int threads, long steps) {
+  World w;
+  w.settings.threads = threads;
+  w.ball_law.effective_modulus = 1e8;
+  w.ball_law.friction = 0.5;
+  testing::add_box(w, 0.1, w.ball_law);
+  testing::random_packing(w, 1200, 0.002, 0.006, 0.1, 9);
+  w.planes[5].speed = 0.05;
+  w.step(steps);
+  return w;
+}
+
+// Worlds stepped inside a parallel loop (as `triaxial` runs its pressures, one per thread)
+// with threads = 2 each: their own regions are nested and get fewer threads than asked, and
+// the result must still be the one-thread result, bit for bit.
+TEST(Assembly, NestedInAParallelLoopGivesTheOneThreadResult) {
+  const World ref = bonded_box(1, 1500);
+  std::vector<World> worlds(2);
+#pragma omp parallel for num_threads(2)
+  for (int k = 0; k < 2; ++k) worlds[static_cast<std::size_t>(k)] = bonded_box(2, 1500);
+  for (const World& w : worlds) {
+    ASSERT_EQ(w.bodies.size(), ref.bodies.size());
+    EXPECT_EQ(0, std::memcmp(w.bodies.pos.data(), ref.bodies.pos.data(),
+                             sizeof(Vec3) * ref.bodies.size()));
+  }
 }
 
 TEST(Assembly, BitwiseIdenticalAtOneAndTwoThreads) {
