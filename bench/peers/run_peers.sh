@@ -1,6 +1,8 @@
 #!/bin/bash
 # Side-by-side benchmark: demcal (dem_bench), LAMMPS and LIGGGHTS on the same packing and scene
 # (scene_lammps.in, scene_liggghts.in, bench_scene.hpp), interleaved, at 1 and 2 cores.
+# demcal runs with --sort morton (bodies stored along a Morton curve), as LAMMPS and LIGGGHTS
+# sort their atoms spatially by default (atom_modify sort).
 # Times only the stepping (LAMMPS/LIGGGHTS 'Loop time' of the timed run, dem_bench's own timer),
 # checks the mean top-wall stress over the timed phase agrees within TOL, prints ball-steps/s
 # and the ratios (summarize_peers.py).
@@ -81,7 +83,7 @@ for rep in $(seq 1 "$reps"); do
         echo "load1 $(cut -d' ' -f1 /proc/loadavg) steps $steps" > "$base.meta"
         case $e in
           demcal)
-            "$DEM_BENCH" --pack "$root/bench/data/pack$tag.txt" --models linear \
+            "$DEM_BENCH" --pack "$root/bench/data/pack$tag.txt" --models linear --sort morton \
               --threads "$np" --reps 1 --warmup $NWARM --steps "$steps" --sample-every $SAMPLE > "$base.out" 2>&1 ;;
           lammps)
             $MPIRUN -np "$np" lmp -in "$here/scene_lammps.in" -var dir "$out/inputs" -var tag "$tag" \

@@ -18,8 +18,9 @@ namespace demcal::exp {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
-// Particle count above which a specimen is stored in Morton order (see generate_specimen).
-constexpr std::size_t kMortonSortAbove = 50000;
+// Particle count above which a specimen is stored in Morton order (see generate_specimen):
+// the size from which the engine steps on several threads.
+constexpr std::size_t kMortonSortAbove = dem::WorldSettings::kSerialBelow;
 double ball_volume(double d) {
   return kPi / 6.0 * d * d * d;
 }
@@ -210,10 +211,13 @@ std::shared_ptr<const Specimen> generate_specimen(const Scene& scene,
       orient[p] = dem::normalized(
           dem::Quat{gauss(orient_rng), gauss(orient_rng), gauss(orient_rng), gauss(orient_rng)});
   }
-  // Large specimens: store the particles along a Morton curve, so that neighbours are near in
-  // memory for the whole generation and test (the full level's 197k balls in placement order
-  // scatter every neighbour look-up over ~40 MB). Smaller specimens fit the caches in any
-  // order and keep the placement order, so their packings are unchanged.
+  // Specimens that step on several threads: store the particles along a Morton curve. The
+  // owned step splits the bodies by index, and in placement (random) order nearly every
+  // contact would cross between threads (measured on the random-order 5k pack: 2 threads ran
+  // at 0.49x one thread; Morton-sorted, 1.19x). It also keeps neighbours near in memory (the
+  // full level's 197k balls in placement order scatter every look-up over ~40 MB). Smaller
+  // specimens (ci, fast) step on one thread and keep the placement order, so their packings
+  // and results are unchanged.
   if (diam.size() > kMortonSortAbove) {
     const std::vector<std::size_t> order = dem::morton_order(centre);
     std::vector<double> d2(diam.size());
