@@ -10,17 +10,23 @@ name: fidelity
 scene: ../scenes/weng2013_groupB.yaml
 confining_pressures: [0.2 MPa, 0.8 MPa, 1.6 MPa]
 cycles: true
-seeds: [1, 2, 3]
+seeds: [1, 2, 3, 4, 5, 6]
 settings:
   - label: reference
     reference: true
     level: standard
-    seeds: [1, 2]
+    seeds: [1, 2, 3]
   - label: default
     level: ci
   - label: safety 0.4
     level: ci
     set: {numerics.timestep_safety: "0.4"}
+  - label: safety 0.5
+    level: ci
+    set: {numerics.timestep_safety: "0.5"}
+  - label: safety 0.6
+    level: ci
+    set: {numerics.timestep_safety: "0.6"}
   # The scene parser allows safety up to 1 (the stability map calls up to 1.5 stable).
   - label: safety 1.0
     level: ci
@@ -40,3 +46,4 @@ settings:
     set: {numerics.local_damping: "0.85"}
   - label: default
     level: fast
+    seeds: [1, 2, 3]

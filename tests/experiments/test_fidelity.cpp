@@ -278,12 +278,12 @@ TEST(FidelityTally, ParetoFrontByHandAndAgainstTheSweep) {
 }
 
 TEST(FidelityStudy, TheShippedStudyParses) {
-  // configs/studies/fidelity.yaml: the standard reference over seeds 1 2, fast over 1 2 3,
+  // configs/studies/fidelity.yaml: the standard reference over seeds 1 2 3, fast over 1 2 3,
   // the ci settings over 1..6, every setting's scene built (load_study builds them).
   const Study st = load_study(std::string(DEMCAL_SOURCE_DIR) + "/configs/studies/fidelity.yaml");
   const Setting& ref = st.settings[st.reference];
   EXPECT_EQ(ref.level, "standard");
-  EXPECT_EQ(ref.seeds, (std::vector<long>{1, 2}));
+  EXPECT_EQ(ref.seeds, (std::vector<long>{1, 2, 3}));
   for (const Setting& s : st.settings)
     if (!s.reference) {
       const std::vector<long> want =
