@@ -686,7 +686,8 @@ void World::sum_wall_blocks() {
 // body_begin[t+1]) and the slots whose i it owns (a contiguous range: slots are sorted by i).
 // A slot whose j belongs to a later thread "crosses". Each body sums its contact terms in slot
 // order, as on one thread, so the result is bitwise that of one thread:
-//  1. every thread computes its crossing slots and stores their force and moments;
+//  1. the threads compute the crossing slots (shared out evenly) and store their force and
+//     moments;
 //  2. (barrier) each thread adds the crossing slots that reach its bodies from earlier
 //     threads (their slots precede all of its own), then runs its own slots in order,
 //     computing and scattering the rest and adding the stored i side of its crossing ones;
@@ -714,14 +715,19 @@ void World::owned_step() {
     const std::size_t tid = static_cast<std::size_t>(omp_get_thread_num());
     const std::size_t team = static_cast<std::size_t>(omp_get_num_threads());
     const std::size_t T = static_cast<std::size_t>(nt);
-    for (std::size_t t = tid; t < T; t += team) {
+    // Phase 1 writes only the slots' own state and their moments, so the crossing slots of
+    // all ranges are shared out evenly (in Morton order they are mostly range 0's: j > i).
+    {
       long bad = none, broken = 0;
-      const std::vector<std::uint32_t>& cross = owned_.cross[t];
-      Vec3* tq = owned_.cross_torque.data() + 2 * owned_.cross_offset[t];
-      for (std::size_t k = 0; k < cross.size(); ++k)
-        slot_force<Bonds, false>(C, cross[k], sx, bad, broken, tq + 2 * k);
-      owned_.bad_slot[t] = bad;
-      owned_.broken[t] = broken;
+      const std::size_t n_cross = owned_.cross_all.size();
+      const std::size_t k0 = n_cross * tid / team, k1 = n_cross * (tid + 1) / team;
+      for (std::size_t k = k0; k < k1; ++k)
+        slot_force<Bonds, false>(C, owned_.cross_all[k], sx, bad, broken,
+                                 owned_.cross_torque.data() + 2 * k);
+      for (std::size_t t = tid; t < T; t += team) {
+        owned_.bad_slot[t] = t == tid ? bad : none;
+        owned_.broken[t] = t == tid ? broken : 0;
+      }
     }
 #pragma omp barrier
     for (std::size_t t = tid; t < T; t += team) {
@@ -866,6 +872,9 @@ void World::build_owned(int nt) {
     }
   }
   owned_.cross_offset[T] = n_cross;
+  owned_.cross_all.clear();
+  for (std::size_t r = 0; r < T; ++r)
+    owned_.cross_all.insert(owned_.cross_all.end(), owned_.cross[r].begin(), owned_.cross[r].end());
   owned_.cross_torque.assign(2 * static_cast<std::size_t>(n_cross), Vec3{});
   owned_.valid = true;
 }

@@ -204,6 +204,7 @@ class World {
     };
     std::vector<std::vector<Incoming>> incoming;  // ascending by slot
     std::vector<std::uint32_t> cross_offset;     // thread t's crossings start here
+    std::vector<std::uint32_t> cross_all;        // every thread's crossings, in order
     std::vector<Vec3> cross_torque;              // per crossing: moment on i, on j
     std::vector<long> bad_slot, bad_body, broken;
     std::vector<double> max_d2;
