@@ -13,6 +13,8 @@
 #include <numbers>
 #include <sstream>
 
+#include "demcal/dem/local_damping.hpp"
+
 namespace demcal::dem {
 
 namespace {
@@ -29,10 +31,6 @@ inline Vec3 rotate_into_plane(const Vec3& v, const Vec3& n, double twist_angle) 
   const double t2 = norm2(t);
   if (t2 == 0.0) return Vec3{};
   return t * std::sqrt(mag2 / t2);
-}
-
-inline double sgn(double v) {
-  return (v > 0.0) - (v < 0.0);
 }
 
 std::string body_text(std::size_t b, const Bodies& bodies) {
@@ -523,26 +521,14 @@ template <bool Rotation, bool WithClumps, bool Hits>
   const double alpha = x.alpha;
   Vec3 vn = v;
   if (!(flag & kFixTranslation)) {
-    Vec3 fd = f;
-    if (alpha > 0.0) {
-      fd.x -= alpha * std::abs(f.x) * sgn(v.x);
-      fd.y -= alpha * std::abs(f.y) * sgn(v.y);
-      fd.z -= alpha * std::abs(f.z) * sgn(v.z);
-    }
-    vn = v + fd * (B.inv_mass[b] * dt);
+    vn = v + locally_damped(f, v, alpha) * (B.inv_mass[b] * dt);
     B.vel[b] = vn;
   }
   const Vec3 xn = pos + vn * dt;
   B.pos[b] = xn;
   if constexpr (Rotation) {
     if (!(flag & kFixRotation)) {
-      Vec3 td = t;
-      if (alpha > 0.0) {
-        td.x -= alpha * std::abs(t.x) * sgn(w.x);
-        td.y -= alpha * std::abs(t.y) * sgn(w.y);
-        td.z -= alpha * std::abs(t.z) * sgn(w.z);
-      }
-      B.omega[b] = w + td * (B.inv_inertia[b] * dt);
+      B.omega[b] = w + locally_damped(t, w, alpha) * (B.inv_inertia[b] * dt);
     }
   }
   if (!is_finite(xn) || !is_finite(vn)) bad = std::min(bad, static_cast<long>(b));

@@ -9,15 +9,13 @@
 #include <limits>
 #include <sstream>
 
+#include "demcal/dem/local_damping.hpp"
 #include "demcal/dem/world.hpp"
 
 namespace demcal::dem {
 
 namespace {
 
-inline double sgn(double v) {
-  return (v > 0.0) - (v < 0.0);
-}
 inline Vec3 hadamard(const Vec3& a, const Vec3& b) {
   return {a.x * b.x, a.y * b.y, a.z * b.z};
 }
@@ -170,23 +168,12 @@ double World::integrate_clumps(bool rotation) {
     const std::uint8_t flag = C.flags[k];
     if (!(flag & kFixTranslation)) {
       const Vec3 v = C.vel[k];
-      Vec3 fd = F;
-      if (alpha > 0.0) {
-        fd.x -= alpha * std::abs(F.x) * sgn(v.x);
-        fd.y -= alpha * std::abs(F.y) * sgn(v.y);
-        fd.z -= alpha * std::abs(F.z) * sgn(v.z);
-      }
-      C.vel[k] = v + fd * (C.inv_mass[k] * dt);
+      C.vel[k] = v + locally_damped(F, v, alpha) * (C.inv_mass[k] * dt);
     }
     C.pos[k] = X + C.vel[k] * dt;
     if (rotation && !(flag & kFixRotation)) {
       const Vec3 w = C.omega[k];
-      Vec3 td = T;
-      if (alpha > 0.0) {
-        td.x -= alpha * std::abs(T.x) * sgn(w.x);
-        td.y -= alpha * std::abs(T.y) * sgn(w.y);
-        td.z -= alpha * std::abs(T.z) * sgn(w.z);
-      }
+      const Vec3 td = locally_damped(T, w, alpha);
       // Angular momentum at the half step, then the orientation by a midpoint rule: the
       // angular velocity at t + dt/2 is taken from L in the orientation predicted half a step
       // on (Fincham 1992's leapfrog for rotation). L is exactly conserved without torque.
