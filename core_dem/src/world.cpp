@@ -96,8 +96,8 @@ void World::step_impl(long n) {
       update_wall_lists();  // the ball-ball slots are still valid; only walls came close
     }
     // On one thread the contact loop adds each slot's force and moments straight onto its
-    // two bodies (slot order, so each body sums in the adjacency order of the gather: the
-    // same additions, bitwise the same result) and the body pass skips the gather.
+    // two bodies in slot order; on several, the owned step makes the same additions in the
+    // same order per body, so the result is bitwise the same.
     const int nt = step_threads();
     if (nt == 1) {
       ball_ball_forces<Bonds>();
@@ -310,8 +310,8 @@ template <bool Bonds, bool Scatter>
   if (!bonded && dist2 >= rsum * rsum) {
     // Outputs are already zero when the slot was apart last step too (fn > 0 whenever it
     // touched; a bond that held it wrote force or torque, so Bonds clears always).
-    // Scatter adds nothing: the gather's zero terms leave every sum unchanged (a sum
-    // starts at +0 and adding +-0 keeps it).
+    // Nothing is added to the bodies: zero terms would leave every sum unchanged anyway
+    // (a sum starts at +0 and adding +-0 keeps it).
     if (Bonds || C.fn[c] != 0.0) {
       C.shear[c] = Vec3{};
       C.force[c] = Vec3{};

@@ -1,5 +1,5 @@
 // The DEM world: bodies, ball-ball contacts, analytic walls and the time stepping that ties
-// them together (neighbour rebuilds, contact forces, fixed-order gather, local damping,
+// them together (neighbour rebuilds, contact forces summed in slot order, local damping,
 // central-difference integration, servo walls, guards). It owns the simulation state; the
 // protocols in experiments/ drive it stage by stage.
 #pragma once
