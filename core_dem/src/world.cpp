@@ -718,7 +718,9 @@ void World::owned_step() {
 #pragma omp barrier
     for (std::size_t t = tid; t < T; t += team) {
       long bad = owned_.bad_slot[t], broken = owned_.broken[t];
-      const std::vector<std::uint32_t>& cross = owned_.cross[t];
+      // Range t's crossing slots (ascending) and their stored moments.
+      const std::uint32_t* cross = owned_.cross_all.data() + owned_.cross_offset[t];
+      const std::size_t n_cross = owned_.cross_offset[t + 1] - owned_.cross_offset[t];
       const Vec3* tq = owned_.cross_torque.data() + 2 * owned_.cross_offset[t];
       for (const Owned::Incoming& in : owned_.incoming[t]) {
         const std::uint32_t j = C.j[in.slot];
@@ -728,7 +730,7 @@ void World::owned_step() {
       std::size_t k = 0;
       const std::size_t c_end = owned_.slot_begin[t + 1];
       for (std::size_t c = owned_.slot_begin[t]; c < c_end; ++c) {
-        if (k < cross.size() && cross[k] == c) {
+        if (k < n_cross && cross[k] == c) {
           const std::uint32_t i = C.i[c];
           acc_f[i] += C.force[c] * -1.0;
           acc_t[i] += tq[2 * k];
@@ -839,28 +841,25 @@ void World::build_owned(int nt) {
       ++t;
     }
   }
-  owned_.cross.assign(T, {});
   owned_.incoming.assign(T, {});
   std::vector<std::uint32_t> owner_of(n);
   for (std::size_t r = 0; r < T; ++r)
     for (std::size_t b = owned_.body_begin[r]; b < owned_.body_begin[r + 1]; ++b)
       owner_of[b] = static_cast<std::uint32_t>(r);
   owned_.cross_offset.assign(T + 1, 0);
+  owned_.cross_all.clear();
   std::uint32_t n_cross = 0;
   for (std::size_t r = 0; r < T; ++r) {
     owned_.cross_offset[r] = n_cross;
     for (std::size_t s = owned_.slot_begin[r]; s < owned_.slot_begin[r + 1]; ++s) {
       const std::uint32_t o = owner_of[C.j[s]];
       if (o != r) {
-        owned_.cross[r].push_back(static_cast<std::uint32_t>(s));
+        owned_.cross_all.push_back(static_cast<std::uint32_t>(s));
         owned_.incoming[o].push_back({static_cast<std::uint32_t>(s), n_cross++});
       }
     }
   }
   owned_.cross_offset[T] = n_cross;
-  owned_.cross_all.clear();
-  for (std::size_t r = 0; r < T; ++r)
-    owned_.cross_all.insert(owned_.cross_all.end(), owned_.cross[r].begin(), owned_.cross[r].end());
   owned_.cross_torque.assign(2 * static_cast<std::size_t>(n_cross), Vec3{});
   owned_.valid = true;
 }

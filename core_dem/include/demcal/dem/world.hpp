@@ -198,7 +198,6 @@ class World {
     bool valid = false;
     int threads = 0;
     std::vector<std::size_t> body_begin, slot_begin;
-    std::vector<std::vector<std::uint32_t>> cross;  // slots, ascending
     struct Incoming {
       std::uint32_t slot, cross;  // the slot and its index in cross_torque / 2
     };
