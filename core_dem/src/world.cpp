@@ -92,8 +92,11 @@ void World::step_impl(long n) {
   for (long s = 0; s < n; ++s) {
     if (stale_ || 2.0 * max_disp_ > skin_) {
       rebuild();
-    } else if (2.0 * (max_disp_ + wall_list_disp_ + wall_drift_) > skin_) {
-      update_wall_lists();  // the ball-ball slots are still valid; only walls came close
+    } else if (max_disp_ + wall_list_disp_ + wall_drift_ > skin_) {
+      // The ball-ball slots are still valid; only walls may have come close. A body left off
+      // a wall's list had a gap of at least skin, and only it and the wall move to close it
+      // (no factor 2, unlike two balls approaching each other).
+      update_wall_lists();
     }
     // On one thread the contact loop adds each slot's force and moments straight onto its
     // two bodies in slot order; on several, the owned step makes the same additions in the

@@ -177,8 +177,10 @@ class World {
   // stored [body * n_walls + wall].
   std::vector<Vec3> wall_shear_;
   // Per body, a bit per wall within reach (r + skin) at the last rebuild; the wall loop
-  // visits only those. Refreshed when max_disp_ + wall_list_disp_ + wall_drift_ reaches
-  // skin / 2 (bodies and walls together cannot have closed a gap of skin by then).
+  // visits only those. Refreshed when max_disp_ + wall_list_disp_ + wall_drift_ (a bound
+  // on a body's displacement since the lists plus a wall's) exceeds the skin, the least gap
+  // of a body left off a list. (At skin / 2, as before session 5, the bound passed it for the
+  // second half of every rebuild cycle, and the lists were remade at every step there.)
   std::vector<std::uint8_t> wall_near_;
   std::vector<double> wall_at_rebuild_;  // plane offsets along their normal, then the radius
   // Fixed-block partial sums for deterministic wall reductions: [block][wall] {fn, k, f},
