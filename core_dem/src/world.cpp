@@ -33,6 +33,28 @@ inline Vec3 rotate_into_plane(const Vec3& v, const Vec3& n, double twist_angle) 
   return t * std::sqrt(mag2 / t2);
 }
 
+// The same rotation for a ball-ball contact, written for a short dependency chain: the
+// plane is given by the unnormalised d = x_j - x_i with inv_d2 = 1 / |d|^2 (a division that
+// runs beside the sqrt of |d|^2, not after it), and spin_d = dt/2 (w_i + w_j).d, so the
+// twist angle (w_i + w_j).n dt/2 is spin_d / |d|. The magnitude is restored by the series
+// sqrt(mag2 / t2) = (1 - e)^(-1/2) = 1 + e/2 + 3e^2/8 + 5e^3/16 + O(e^4), with
+// e = (mag2 - t2) / mag2, whose 1 / mag2 comes from the stored vector alone; for |e| below
+// 1e-4 the dropped terms are under 3e-17 relative (e is the squared tilt per step, about
+// 1e-10 in a triaxial test), and larger e takes the exact formula. Measured (session 5): the
+// sqrt-then-divide and divide-then-sqrt chains it replaces were ~20 % of the contact loop.
+inline Vec3 rotate_into_plane_d(const Vec3& v, const Vec3& d, double inv_d2, double spin_d) {
+  const double mag2 = norm2(v);
+  if (mag2 == 0.0) return v;
+  const double inv_mag2 = 1.0 / mag2;
+  Vec3 t = v - d * (dot(v, d) * inv_d2);
+  t += cross(d, t) * (spin_d * inv_d2);
+  const double t2 = norm2(t);
+  const double e = (mag2 - t2) * inv_mag2;
+  if (std::abs(e) < 1e-4) return t * (1.0 + e * (0.5 + e * (0.375 + e * 0.3125)));
+  if (t2 == 0.0) return Vec3{};
+  return t * std::sqrt(mag2 / t2);
+}
+
 std::string body_text(std::size_t b, const Bodies& bodies) {
   std::ostringstream s;
   s << "body " << b << " (radius " << bodies.radius[b] << " m, at " << bodies.pos[b].x << ", "
@@ -323,14 +345,17 @@ template <bool Bonds, bool Scatter>
     if constexpr (!Scatter) tq[0] = tq[1] = Vec3{};
     return;
   }
+  // 1 / |d|^2 and |d| are computed side by side, and 1 / |d| from both (a product, not a
+  // division after the sqrt).
+  const double inv_d2 = 1.0 / dist2;
   const double dist = std::sqrt(dist2);
-  const Vec3 n = d * (1.0 / dist);
+  const Vec3 n = d * (dist * inv_d2);
   const double gap = dist - rsum;
   const double ai = ri + 0.5 * gap, aj = rj + 0.5 * gap;  // arms to the contact point
   const Vec3 vc = x.vel[j] - x.vel[i] - cross(x.omg[j], n) * aj - cross(x.omg[i], n) * ai;
   const double vn = dot(vc, n);
   const Vec3 vt = vc - n * vn;
-  const double twist = 0.5 * dot(x.omg[i] + x.omg[j], n) * dt;
+  const double spin_d = 0.5 * dt * dot(x.omg[i] + x.omg[j], d);  // twist angle times |d|
   Vec3 f{};
   Vec3 moment_j{};
   double fn_lin = 0.0;
@@ -341,7 +366,7 @@ template <bool Bonds, bool Scatter>
     fn_lin = s.kn * overlap;
     double fn_tot = fn_lin;
     if (x.dashpot_n) fn_tot -= C.damp_n[c] * vn;
-    Vec3 fs = rotate_into_plane(C.shear[c], n, twist);
+    Vec3 fs = rotate_into_plane_d(C.shear[c], d, inv_d2, spin_d);
     fs -= vt * (s.ks * dt);
     const double fs_max = x.law.friction * fn_lin;
     const double fs2 = norm2(fs);
@@ -363,12 +388,12 @@ template <bool Bonds, bool Scatter>
       const BondGeometry g = bond_geometry(blaw, ri, rj);
       double& bfn = C.bond_fn[c];
       bfn += g.kn * g.area * vn * dt;  // separation raises tension
-      Vec3 bfs = rotate_into_plane(C.bond_fs[c], n, twist) - vt * (g.ks * g.area * dt);
+      Vec3 bfs = rotate_into_plane_d(C.bond_fs[c], d, inv_d2, spin_d) - vt * (g.ks * g.area * dt);
       const Vec3 dtheta = (x.omg[j] - x.omg[i]) * dt;
       const double dtheta_t = dot(dtheta, n);
       const Vec3 dtheta_b = dtheta - n * dtheta_t;
       double bmt = C.bond_mt[c] - g.ks * g.polar * dtheta_t;
-      Vec3 bmb = rotate_into_plane(C.bond_mb[c], n, twist) - dtheta_b * (g.kn * g.inertia);
+      Vec3 bmb = rotate_into_plane_d(C.bond_mb[c], d, inv_d2, spin_d) - dtheta_b * (g.kn * g.inertia);
       const double sigma = bfn / g.area + blaw.moment_factor * norm(bmb) * g.radius / g.inertia;
       const double tau =
           norm(bfs) / g.area + blaw.moment_factor * std::abs(bmt) * g.radius / g.polar;

@@ -177,7 +177,8 @@ Scene parse_scene(const YAML::Node& document, const std::string& source_name,
       pr.number_or("consolidation_ufr", 0.01, Range{0.0, 1.0, true, false});
   s.protocol.consolidation_max_steps =
       pr.integer_or("consolidation_max_steps", 400000, Range::closed(1, 1e9));
-  s.protocol.servo_gain = pr.number_or("servo_gain", 0.5, Range{0.0, 1.0, true, false});
+  s.protocol.servo_gain = pr.number_or("servo_gain", decltype(s.protocol){}.servo_gain,
+                                       Range{0.0, 1.0, true, false});
   s.protocol.stop_margin_strain = pr.number_or("stop_margin_strain", 0.01, Range::non_negative());
   s.protocol.stop_drop_fraction = pr.number_or("stop_drop_fraction", 0.02, Range::non_negative());
   s.protocol.sample_every = pr.integer_or("sample_every", 100, Range::closed(1, 1e6));

@@ -86,7 +86,7 @@ TEST(TriaxialServo, ConsolidationThatDoesNotConvergeStopsWithAClearMessage) {
   for (const char* part :
        {"consolidation to 0.8 MPa did not converge in 300 steps (stage consolidation, step ",
         "bottom platen ", "cylinder ", "worst error ", "(tolerance 0.5 %)",
-        "raise protocol.servo_gain (now 0.5) or protocol.consolidation_max_steps"})
+        "raise protocol.servo_gain (now 0.7) or protocol.consolidation_max_steps"})
     EXPECT_NE(m.find(part), std::string::npos) << "\"" << part << "\" not in: " << m;
 }
 

@@ -87,7 +87,11 @@ struct Protocol {
   double consolidation_tolerance = 0.005;  // relative sigma_3 error
   double consolidation_ufr = 0.01;         // unbalanced-force ratio to accept consolidation
   long consolidation_max_steps = 400000;   // the run stops if consolidation takes longer
-  double servo_gain = 0.5;                 // a
+  // a, the servo's relaxation factor (v = a A (target - sigma) / (k dt)). 0.7, not PFC's
+  // 0.5: measured (session 5, ci group B, seeds 1-6) the worst sigma_3 error while shearing
+  // went from 0.67-1.04 % to 0.29-0.78 % at 0.2 MPa and from 0.14-0.31 % to 0.09-0.25 % at
+  // 1.6 MPa, q_f within 0.2 %; 0.35 gave 0.51-1.66 %.
+  double servo_gain = 0.7;
   double stop_margin_strain = 0.01;        // shear this far past the peak when stopping early
   double stop_drop_fraction = 0.02;        // and until q fell this much below it
   long sample_every = 100;                 // steps between measurements
