@@ -1,0 +1,69 @@
+// The rotation of stored tangential vectors into the new contact plane. References: the
+// exact formula (project onto the plane, twist, rescale by sqrt(|v|^2 / |t|^2) with a unit
+// normal) and its invariants (the result lies in the plane and keeps the stored magnitude).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "demcal/dem/shear_rotation.hpp"
+
+namespace demcal::dem {
+namespace {
+
+// A stored shear vector lying in the plane of an old normal, and a new normal tilted from it
+// by `tilt` rad; d is the new centre-to-centre vector (length `len`).
+Vec3 normalized(const Vec3& a) { return a * (1.0 / norm(a)); }
+
+struct Case {
+  Vec3 v, d;
+  double spin_d;
+};
+
+Case make_case(std::mt19937_64& rng, double tilt, double twist) {
+  std::normal_distribution<double> g(0.0, 1.0);
+  const Vec3 n_old = normalized(Vec3{g(rng), g(rng), g(rng)});
+  Vec3 s = Vec3{g(rng), g(rng), g(rng)};
+  s = normalized(s - n_old * dot(s, n_old));  // in the old plane
+  Vec3 a = Vec3{g(rng), g(rng), g(rng)};
+  a = normalized(a - n_old * dot(a, n_old));  // tilt direction
+  const Vec3 n_new = normalized(n_old * std::cos(tilt) + a * std::sin(tilt));
+  const double len = 2e-3 + 8e-3 * std::uniform_real_distribution<double>(0, 1)(rng);
+  const double mag = std::pow(10.0, std::uniform_real_distribution<double>(-3, 3)(rng));
+  return {s * mag, n_new * len, twist * len};
+}
+
+TEST(ShearRotation, MatchesTheExactFormulaFromTinyToLargeTilts) {
+  std::mt19937_64 rng(7);
+  double worst_small = 0.0, worst_large = 0.0;
+  for (double tilt : {1e-9, 1e-6, 1e-4, 3e-3, 1e-2, 0.1, 0.5}) {
+    for (double twist : {0.0, 1e-6, 1e-3}) {
+      for (int k = 0; k < 2000; ++k) {
+        const Case c = make_case(rng, tilt, twist);
+        const double len2 = norm2(c.d), len = std::sqrt(len2);
+        const Vec3 exact = rotate_into_plane(c.v, c.d * (1.0 / len), c.spin_d / len);
+        const Vec3 fast = rotate_into_plane_d(c.v, c.d, 1.0 / len2, c.spin_d);
+        const double rel = norm(fast - exact) / norm(exact);
+        double& worst = tilt < 3e-3 && twist < 3e-3 ? worst_small : worst_large;
+        worst = std::max(worst, rel);
+        // Invariants: in the new plane, and the stored magnitude kept.
+        EXPECT_LT(std::abs(dot(fast, c.d)) / (norm(fast) * len), 1e-14);
+        EXPECT_NEAR(norm(fast) / norm(c.v), 1.0, 1e-14) << "tilt " << tilt << " twist " << twist;
+      }
+    }
+  }
+  // Both branches (series below e = 1e-4, the exact formula above) agree with the exact
+  // rotation to rounding: the series' dropped terms are below 3e-17 relative.
+  EXPECT_LT(worst_small, 1e-14);
+  EXPECT_LT(worst_large, 1e-14);
+}
+
+TEST(ShearRotation, ZeroStaysZeroAndAVectorAlongTheNormalVanishes) {
+  const Vec3 d{0.0, 0.0, 3e-3};
+  EXPECT_EQ(norm2(rotate_into_plane_d(Vec3{}, d, 1.0 / norm2(d), 1e-9)), 0.0);
+  // A stored vector along the new normal has no in-plane part to keep.
+  EXPECT_EQ(norm2(rotate_into_plane_d(Vec3{0.0, 0.0, 5.0}, d, 1.0 / norm2(d), 0.0)), 0.0);
+}
+
+}  // namespace
+}  // namespace demcal::dem
