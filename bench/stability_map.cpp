@@ -226,8 +226,8 @@ Outcome run_point(const Packing& pack, const Point& pt) {
   return out;
 }
 
-// The sweeps, each crossed with the safety factors. Base values: the engine's and the
-// protocol's defaults (damping 0.7, servo gain 0.5, kappa* 1, inertial number 1e-3).
+// The sweeps, each crossed with the safety factors. Base values: the engine's defaults and
+// the `dem` scenes' (damping 0.7, servo gain 0.5, kappa* 1, inertial number 1e-3).
 std::vector<Point> full_map(const std::vector<double>& safeties) {
   std::vector<Point> pts;
   for (Model m : {Model::Linear, Model::Pbond}) {
@@ -454,7 +454,7 @@ std::string report_text(const Map& map, const std::vector<double>& safeties,
        "holds the four lateral walls at "
     << kSigma / 1e3 << " kPa by servo and presses the top platen in at constant speed to "
     << 100 * kStrain
-    << " % axial strain. Base values (the engine's and the protocol's "
+    << " % axial strain. Base values (the engine's and the dem scenes' "
        "defaults): ball E* "
     << kModulus / 1e6
     << " MPa, mu 0.5, kappa* 1, local damping 0.7, servo gain 0.5 (speed cap "
@@ -671,7 +671,7 @@ int check(const std::string& csv_path) {
 // box map: q_f against the same point at safety 0.2 and the worst sigma_3 error while shearing.
 struct TriaxialPoint {
   std::string sweep;
-  double safety = 0.8, servo_gain = 0.5, inertial = 0.0;  // 0: the level's limit
+  double safety = 0.8, servo_gain = exp::Protocol{}.servo_gain, inertial = 0.0;  // 0: the level's limit
 };
 struct TriaxialRow {
   TriaxialPoint p;
@@ -689,10 +689,11 @@ std::vector<TriaxialRow> triaxial_slice(double* seconds) {
   std::vector<TriaxialPoint> pts;
   // The safety factor at the ci level's loading rate and at the standard level's (1e-3): how
   // q_f converges as the step shrinks towards the reference.
-  for (double s : {0.3, 0.5, 0.8, 1.2, 1.6, 2.0}) pts.push_back({"safety", s, 0.5, 0.0});
-  for (double s : {0.5, 1.6}) pts.push_back({"safety", s, 0.5, 1e-3});
+  const double gain = exp::Protocol{}.servo_gain;  // the protocol's default
+  for (double s : {0.3, 0.5, 0.8, 1.2, 1.6, 2.0}) pts.push_back({"safety", s, gain, 0.0});
+  for (double s : {0.5, 1.6}) pts.push_back({"safety", s, gain, 1e-3});
   for (double g : {1.0, 1.5}) pts.push_back({"servo_gain", 0.8, g, 0.0});
-  for (double i : {1e-3, 1e-2}) pts.push_back({"inertial_number", 0.8, 0.5, i});
+  for (double i : {1e-3, 1e-2}) pts.push_back({"inertial_number", 0.8, gain, i});
   auto run = [&](const TriaxialPoint& p, double safety) {
     exp::Scene sc = base;
     sc.numerics.timestep_safety = safety;

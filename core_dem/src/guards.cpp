@@ -55,7 +55,8 @@ void GuardMonitor::after_step(const World& w) {
   if (g.check_every <= 0 || w.step_count() % g.check_every != 0) return;
   refresh_prescribed(w);
   if (g.escape) check_escape(w);
-  if (g.energy && !w.settings.density_scaling) check_energy(w);
+  if (g.energy && !w.settings.density_scaling && !(w.settings.density_scaling_factor > 1.0))
+    check_energy(w);
 }
 
 void GuardMonitor::refresh_prescribed(const World& w) {

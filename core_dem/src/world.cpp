@@ -193,12 +193,34 @@ void World::update_timestep() {
   // at least one contact with an equal ball, plus walls it touches.
   std::vector<double> kt(n, 0.0), kr(n, 0.0);
   const bool bonds = contacts_.has_bonds() && bond_law.has_value();
+  const bool with_clumps = !clumps.empty();
+  const bool scale_by_factor = settings.density_scaling_factor > 1.0 && !settings.density_scaling;
+  if (scale_by_factor && with_clumps)
+    throw DemError(DemError::Kind::Setup,
+                   "density_scaling_factor > 1 is not supported with clumps (set it to 1)");
+  // Density scaling by a factor sets many small balls right at the stability limit, so their
+  // masses are made for every pair within the skin (each may touch before the next rebuild),
+  // not only the touching ones: kt_reach, kr_reach.
+  std::vector<double> kt_reach, kr_reach;
+  if (scale_by_factor) {
+    kt_reach.assign(n, 0.0);
+    kr_reach.assign(n, 0.0);
+  }
   for (std::size_t c = 0; c < contacts_.size(); ++c) {
     const std::uint32_t i = contacts_.i[c], j = contacts_.j[c];
     const double ri = bodies.radius[i], rj = bodies.radius[j];
     const double gap = norm(bodies.pos[j] - bodies.pos[i]) - ri - rj;
     const bool bonded = bonds && contacts_.bonded[c];
-    if (gap > 0.0 && !bonded) continue;
+    if (gap > 0.0 && !bonded) {
+      if (scale_by_factor) {
+        const Springs s = ball_ball_springs(ball_law, ri, rj);
+        kt_reach[i] += std::max(s.kn, s.ks);
+        kt_reach[j] += std::max(s.kn, s.ks);
+        kr_reach[i] += s.ks * ri * ri;
+        kr_reach[j] += s.ks * rj * rj;
+      }
+      continue;
+    }
     const Springs s = ball_ball_springs(ball_law, ri, rj);
     double k_tr = std::max(s.kn, s.ks), k_sh = s.ks, k_bend = 0.0;
     if (bonded) {
@@ -211,9 +233,14 @@ void World::update_timestep() {
     kt[j] += k_tr;
     kr[i] += k_sh * ri * ri + k_bend;
     kr[j] += k_sh * rj * rj + k_bend;
+    if (scale_by_factor) {
+      kt_reach[i] += k_tr;
+      kt_reach[j] += k_tr;
+      kr_reach[i] += k_sh * ri * ri + k_bend;
+      kr_reach[j] += k_sh * rj * rj + k_bend;
+    }
   }
   double dt_min = std::numeric_limits<double>::infinity();
-  const bool with_clumps = !clumps.empty();
   for (std::size_t b = 0; b < n; ++b) {
     const double r = bodies.radius[b];
     const Springs self = ball_ball_springs(ball_law, r, r);
@@ -237,6 +264,10 @@ void World::update_timestep() {
     }
     const double m = bodies.mass[b];
     const double inertia = 0.4 * m * r * r;
+    if (scale_by_factor) {  // the masses are set below, once the step is known
+      kt_reach[b] = std::max(kt_reach[b], std::max(self.kn, self.ks)) + k_wall;
+      kr_reach[b] = std::max(kr_reach[b], self.ks * r * r) + k_wall * r * r;
+    }
     if (settings.density_scaling) {
       const double target = settings.density_scaling_dt / settings.dt_safety;
       // Scale up only: a body is never made lighter than it is.
@@ -257,8 +288,23 @@ void World::update_timestep() {
     // Shrink at once (stability); grow only past 10 %: every change of a leapfrog step
     // costs energy accuracy (measured: a dense undamped assembly drifted 3.4 % over 1e5
     // steps with the step re-set at every rebuild, 0.9 % with it fixed).
-    const double estimate = settings.dt_safety * dt_min;
+    // With a density-scaling factor f the step is f times the least critical step of the
+    // real masses, and every body whose own critical step (over the pairs within the skin)
+    // is shorter gets the inertial mass (and moment of inertia) that makes it that long:
+    // m' = max(m, k_reach (dt / safety)^2). Gravity, energies() and the reported masses keep
+    // the real ones.
+    const double f = scale_by_factor ? settings.density_scaling_factor : 1.0;
+    const double estimate = settings.dt_safety * f * dt_min;
     if (dt_ == 0.0 || estimate < dt_ || estimate > 1.1 * dt_) dt_ = estimate;
+    if (scale_by_factor) {
+      const double target = dt_ / settings.dt_safety;
+      const double t2 = target * target;
+      for (std::size_t b = 0; b < n; ++b) {
+        const double m = bodies.mass[b], r = bodies.radius[b];
+        bodies.inv_mass[b] = 1.0 / std::max(m, kt_reach[b] * t2);
+        bodies.inv_inertia[b] = 1.0 / std::max(0.4 * m * r * r, kr_reach[b] * t2);
+      }
+    }
   }
   if (!(dt_ > 0.0) || !std::isfinite(dt_))
     throw DemError(DemError::Kind::Setup,

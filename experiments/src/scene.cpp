@@ -193,6 +193,13 @@ Scene parse_scene(const YAML::Node& document, const std::string& source_name,
     s.numerics.threads = static_cast<int>(nu->integer_or("threads", 0, Range::closed(0, 1024)));
     s.numerics.max_overlap_fraction =
         nu->number_or("max_overlap_fraction", 0.0, Range::closed(0.0, 1.0));
+    s.numerics.density_scaling = nu->number_or("density_scaling", 1.0, Range::closed(1.0, 20.0));
+    if (s.numerics.density_scaling != 1.0 && s.specimen.gravel_aspect_ratio != 1.0)
+      nu->diagnostics().error(nu->path_of("density_scaling"),
+                              "must be 1 with clump gravel (specimen.gravel_aspect_ratio " +
+                                  io::format_quantity(s.specimen.gravel_aspect_ratio,
+                                                      Dim::Dimensionless) +
+                                  "): density scaling does not support clumps");
   }
   root.finish();
 

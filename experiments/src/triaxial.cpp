@@ -28,6 +28,7 @@ dem::World build_world(const Scene& scene, const Specimen& spec) {
   dem::World w;
   w.settings.local_damping = scene.numerics.local_damping;
   w.settings.dt_safety = scene.numerics.timestep_safety;
+  w.settings.density_scaling_factor = scene.numerics.density_scaling;
   w.settings.threads = scene.numerics.threads;
   // Generation may leave deep overlaps where the porosity is near the level's limit; they are
   // relieved by consolidation, so the overlap guard is strict only while shearing.

@@ -2,6 +2,7 @@
 demcal_add_test(NAME test_core_dem
   SOURCES test_linear_contact.cpp test_parallel_bond.cpp test_neighbor_search.cpp
           test_assembly.cpp test_overlap_guard.cpp test_guards.cpp test_shear_rotation.cpp
+          test_density_scaling.cpp
   LIBS demcal_core_dem)
 # Rigid clumps: union mass properties, free flight, resting contact, collisions.
 demcal_add_test(NAME test_clumps SOURCES test_clumps.cpp LIBS demcal_core_dem)

@@ -87,7 +87,7 @@ TEST(SceneValidation, ShippedScenesParse) {
   EXPECT_TRUE(scene_problems(YAML::LoadFile(kConfigs + "/scenes/weng2013_groupA.yaml")).empty());
 }
 
-// Eleven mistakes in one scene: all eleven come back at once, each with path, value and rule.
+// Twelve mistakes in one scene: all twelve come back at once, each with path, value and rule.
 TEST(SceneValidation, EveryProblemAtOnceWithPathValueAndRange) {
   YAML::Node doc = group_b();
   doc["materials"]["density"] = "2150 kg";                     // wrong unit
@@ -101,8 +101,10 @@ TEST(SceneValidation, EveryProblemAtOnceWithPathValueAndRange) {
   doc["numerics"]["local_damping"] = "1.0";
   doc["numerics"]["timestep_safety"] = "1.5";
   doc["numerics"]["max_overlap_fraction"] = "1.2";
+  doc["numerics"]["density_scaling"] = "0.5";
   const auto p = scene_problems(doc);
-  EXPECT_EQ(p.size(), 11u) << joined(p);
+  EXPECT_EQ(p.size(), 12u) << joined(p);
+  EXPECT_TRUE(has(p, "numerics.density_scaling: must be in [1, 20], got 0.5")) << joined(p);
   EXPECT_TRUE(has(p, "numerics.max_overlap_fraction: must be in [0, 1], got 1.2")) << joined(p);
   EXPECT_TRUE(has(p, "materials.ball_ball.friction: must be >= 0, got -0.3")) << joined(p);
   EXPECT_TRUE(has(p, "materials.ball_ball.kappa: must be > 0, got 0")) << joined(p);
@@ -123,6 +125,21 @@ TEST(SceneValidation, EveryProblemAtOnceWithPathValueAndRange) {
                      "\"full\", got \"ultra\""),
             std::string::npos)
       << all;
+}
+
+// Density scaling is refused with clump gravel (the engine does not scale clumps), at parse
+// time rather than in every job's generation.
+TEST(SceneValidation, DensityScalingWithClumpGravelIsRefused) {
+  YAML::Node doc = group_b();
+  doc["specimen"]["gravel_aspect_ratio"] = "1.5";
+  doc["numerics"]["density_scaling"] = "2";
+  const auto p = scene_problems(doc);
+  ASSERT_EQ(p.size(), 1u) << joined(p);
+  EXPECT_EQ(p[0],
+            "numerics.density_scaling: must be 1 with clump gravel (specimen.gravel_aspect_ratio "
+            "1.5): density scaling does not support clumps");
+  doc["numerics"]["density_scaling"] = "1";
+  EXPECT_TRUE(scene_problems(doc).empty()) << joined(scene_problems(doc));
 }
 
 TEST(SceneValidation, RelationsAndUnknownKeys) {

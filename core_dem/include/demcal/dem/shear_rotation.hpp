@@ -27,8 +27,9 @@ inline Vec3 rotate_into_plane(const Vec3& v, const Vec3& n, double twist_angle) 
 // twist angle (w_i + w_j).n dt/2 is spin_d / |d|. The magnitude is restored by the series
 // sqrt(mag2 / t2) = (1 - e)^(-1/2) = 1 + e/2 + 3e^2/8 + 5e^3/16 + O(e^4), with
 // e = (mag2 - t2) / mag2, whose 1 / mag2 comes from the stored vector alone; for |e| below
-// 1e-4 the dropped terms are under 3e-17 relative (e is the squared tilt per step, about
-// 1e-10 in a triaxial test), and larger e takes the exact formula. Measured (session 5): the
+// 1e-4 the dropped terms are under 3e-17 relative (e is about the squared tilt less the
+// squared twist per step, and may be negative; about 1e-10 in a triaxial test), and larger
+// |e| takes the exact formula. Measured (session 5): the
 // sqrt-then-divide and divide-then-sqrt chains it replaces were ~20 % of the contact loop.
 inline Vec3 rotate_into_plane_d(const Vec3& v, const Vec3& d, double inv_d2, double spin_d) {
   const double mag2 = norm2(v);

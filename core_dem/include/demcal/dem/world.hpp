@@ -33,6 +33,11 @@ struct WorldSettings {
   double max_overlap_fraction = 0.5;
   bool density_scaling = false;     // inertial masses scaled so each body's critical step is equal
   double density_scaling_dt = 0.0;  // s, the step density scaling aims at (required when on)
+  // Quasi-static mass scaling by a factor f >= 1 (ignored while density_scaling is on or a
+  // fixed_dt is set): the step is f times the least critical step of the real masses, and
+  // each body lighter than that step needs is given the inertial mass it needs, counting
+  // every pair within the skin (update_timestep). Not with clumps. 1: off.
+  double density_scaling_factor = 1.0;
   // OpenMP threads of the step loops; 0: all available, except that scenes under
   // kSerialBelow bodies run on one (a parallel region then costs more than it saves, and
   // oversubscribed cores make it far worse). Results do not depend on this.
@@ -180,7 +185,8 @@ class World {
   // visits only those. Refreshed when max_disp_ + wall_list_disp_ + wall_drift_ (a bound
   // on a body's displacement since the lists plus a wall's) exceeds the skin, the least gap
   // of a body left off a list. (At skin / 2, as before session 5, the bound passed it for the
-  // second half of every rebuild cycle, and the lists were remade at every step there.)
+  // second half of every rebuild cycle, and the lists were remade at every step there; now
+  // that happens only after a refresh late in a cycle, until the next rebuild.)
   std::vector<std::uint8_t> wall_near_;
   std::vector<double> wall_at_rebuild_;  // plane offsets along their normal, then the radius
   // Fixed-block partial sums for deterministic wall reductions: [block][wall] {fn, k, f},

@@ -105,6 +105,11 @@ struct Numerics {
   int threads = 0;  // 0: all available
   // Overlap guard while shearing; 0 takes the fidelity level's shear_overlap_fraction.
   double max_overlap_fraction = 0.0;
+  // Quasi-static density scaling in generation and test (dem::WorldSettings::
+  // density_scaling_factor): the step grows by this factor and the balls whose critical step
+  // was shorter (the small ones) get the inertial mass it needs; 1 is off. The shear rate
+  // still comes from the real density. Its error is measured by the fidelity study.
+  double density_scaling = 1.0;
 };
 
 struct Scene {
