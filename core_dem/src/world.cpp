@@ -358,11 +358,12 @@ template <bool Bonds, bool Scatter>
     if constexpr (!Scatter) tq[0] = tq[1] = Vec3{};
     return;
   }
-  // 1 / |d|^2 and |d| are computed side by side, and 1 / |d| from both (a product, not a
-  // division after the sqrt).
+  // 1 / |d|^2 (for the shear rotation) runs beside the sqrt. n keeps 1 / |d|: the product
+  // |d| / |d|^2 was tried and rounds differently, and on the sanitizer build's trajectory
+  // Assembly.FrictionlessUndampedConservesEnergy then drifted 1.6 % (limit 0.5 %).
   const double inv_d2 = 1.0 / dist2;
   const double dist = std::sqrt(dist2);
-  const Vec3 n = d * (dist * inv_d2);
+  const Vec3 n = d * (1.0 / dist);
   const double gap = dist - rsum;
   const double ai = ri + 0.5 * gap, aj = rj + 0.5 * gap;  // arms to the contact point
   const Vec3 vc = x.vel[j] - x.vel[i] - cross(x.omg[j], n) * aj - cross(x.omg[i], n) * ai;
