@@ -365,6 +365,7 @@ template <bool Bonds, bool Scatter>
   const double dist = std::sqrt(dist2);
   const Vec3 n = d * (1.0 / dist);
   const double gap = dist - rsum;
+  const double inv_len = 1.0 / rsum;  // 1 / L for the springs and the bond
   const double ai = ri + 0.5 * gap, aj = rj + 0.5 * gap;  // arms to the contact point
   const Vec3 vc = x.vel[j] - x.vel[i] - cross(x.omg[j], n) * aj - cross(x.omg[i], n) * ai;
   const double vn = dot(vc, n);
@@ -376,7 +377,7 @@ template <bool Bonds, bool Scatter>
   if (gap < 0.0) {
     const double overlap = -gap;
     if (overlap > overlap_limit(x.max_frac, ri, rj)) bad = std::min(bad, static_cast<long>(c));
-    const Springs s = ball_ball_springs(x.law, ri, rj);
+    const Springs s = ball_ball_springs(x.law, ri, rj, inv_len);
     fn_lin = s.kn * overlap;
     double fn_tot = fn_lin;
     if (x.dashpot_n) fn_tot -= C.damp_n[c] * vn;
@@ -399,7 +400,7 @@ template <bool Bonds, bool Scatter>
   if constexpr (Bonds) {
     if (bonded) {
       const ParallelBondLaw& blaw = x.blaw;
-      const BondGeometry g = bond_geometry(blaw, ri, rj);
+      const BondGeometry g = bond_geometry(blaw, ri, rj, inv_len);
       double& bfn = C.bond_fn[c];
       bfn += g.kn * g.area * vn * dt;  // separation raises tension
       Vec3 bfs = rotate_into_plane_d(C.bond_fs[c], d, inv_d2, spin_d) - vt * (g.ks * g.area * dt);
@@ -408,11 +409,7 @@ template <bool Bonds, bool Scatter>
       const Vec3 dtheta_b = dtheta - n * dtheta_t;
       double bmt = C.bond_mt[c] - g.ks * g.polar * dtheta_t;
       Vec3 bmb = rotate_into_plane_d(C.bond_mb[c], d, inv_d2, spin_d) - dtheta_b * (g.kn * g.inertia);
-      const double sigma = bfn / g.area + blaw.moment_factor * norm(bmb) * g.radius / g.inertia;
-      const double tau =
-          norm(bfs) / g.area + blaw.moment_factor * std::abs(bmt) * g.radius / g.polar;
-      const double strength_s = blaw.cohesion - (bfn / g.area) * x.tan_fa;
-      if (sigma >= blaw.tensile_strength || tau >= strength_s) {
+      if (bond_fails(blaw, x.tan_fa, g, bfn, norm2(bfs), bmt, norm2(bmb))) {
         C.bonded[c] = 0;
         C.bond_fn[c] = 0.0;
         C.bond_fs[c] = Vec3{};

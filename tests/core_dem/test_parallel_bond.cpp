@@ -156,5 +156,49 @@ TEST(ParallelBond, RigidRotationIsObjective) {
   EXPECT_NEAR(c.bond_fn[0] / fn0, 1.0, 1e-9);
 }
 
+
+// The kernel's square-root-free failure test against the stress formulas as written
+// (DESIGN.md §4: sigma = Fn/A + beta |Mb| Rb/I >= pb_ten, tau = |Fs|/A + beta |Mt| Rb/J >=
+// pb_coh - (Fn/A) tan(pb_fa)), and the geometry's reciprocals against A, I and J. Cases
+// within 1e-9 of a threshold are skipped: there the two forms may round either way.
+TEST(ParallelBond, SquareRootFreeFailureTestMatchesTheStressFormulas) {
+  ParallelBondLaw law;
+  law.tensile_strength = 2e6;
+  law.cohesion = 3e6;
+  law.friction_angle = 25.0 * std::numbers::pi / 180.0;
+  law.radius_multiplier = 0.8;
+  law.moment_factor = 0.7;
+  const double tan_fa = std::tan(law.friction_angle);
+  unsigned long long state = 12345;
+  auto uniform = [&](double lo, double hi) {
+    state = state * 6364136223846793005ull + 1442695040888963407ull;
+    return lo + (hi - lo) * static_cast<double>(state >> 11) * 0x1.0p-53;
+  };
+  int broke = 0, held = 0;
+  for (int k = 0; k < 20000; ++k) {
+    const double ri = uniform(1e-3, 1e-2), rj = uniform(1e-3, 1e-2);
+    const BondGeometry g = bond_geometry(law, ri, rj);
+    ASSERT_NEAR(g.inv_area * g.area, 1.0, 1e-15);
+    ASSERT_NEAR(g.radius_by_i * g.inertia / g.radius, 1.0, 1e-15);
+    ASSERT_NEAR(g.radius_by_j * g.polar / g.radius, 1.0, 1e-15);
+    const double scale = g.area * law.tensile_strength;  // a force at the strength
+    const double fn = uniform(-1.5, 1.5) * scale;
+    const Vec3 fs{uniform(-1, 1) * scale, uniform(-1, 1) * scale, uniform(-1, 1) * scale};
+    const double mt = uniform(-1, 1) * scale * g.radius;
+    const Vec3 mb{uniform(-1, 1) * scale * g.radius, uniform(-1, 1) * scale * g.radius, 0.0};
+    const double sigma = fn / g.area + law.moment_factor * norm(mb) * g.radius / g.inertia;
+    const double tau = norm(fs) / g.area + law.moment_factor * std::abs(mt) * g.radius / g.polar;
+    const double strength_s = law.cohesion - (fn / g.area) * tan_fa;
+    if (std::abs(sigma - law.tensile_strength) < 1e-9 * law.tensile_strength ||
+        std::abs(tau - strength_s) < 1e-9 * law.cohesion)
+      continue;
+    const bool expect = sigma >= law.tensile_strength || tau >= strength_s;
+    EXPECT_EQ(bond_fails(law, tan_fa, g, fn, norm2(fs), mt, norm2(mb)), expect) << "case " << k;
+    (expect ? broke : held) += 1;
+  }
+  EXPECT_GT(broke, 1000);  // both outcomes are exercised
+  EXPECT_GT(held, 1000);
+}
+
 }  // namespace
 }  // namespace demcal::dem

@@ -3,10 +3,10 @@
 # SI units. Regenerate with DEMCAL_REGENERATE_GOLDEN=1 (see the test file header).
 build: "gcc 12.2.0, NDEBUG, FMA, AVX2, AVX512F, glibc 2.36, AMD EPYC"
 balls: 567
-bonds_installed: 1958
-steps: 11960
+bonds_installed: 1945
+steps: 11566
 loops: 2
-q_f: 3208901.5139946938          # Pa
-eps_v_end: -0.12655127254932291
-sigma_3_final: 799698.27690227982  # Pa, last shearing sample
-G_mean: 730453122.38633418       # Pa, mean over the loops
+q_f: 2768777.5988892643          # Pa
+eps_v_end: -0.1073698634527048
+sigma_3_final: 799328.79143060092  # Pa, last shearing sample
+G_mean: 771743428.40861225       # Pa, mean over the loops
