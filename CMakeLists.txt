@@ -40,6 +40,10 @@ message(STATUS "demcal: MPI backend ${DEMCAL_MPI}")
 
 add_library(demcal_warnings INTERFACE)
 target_compile_options(demcal_warnings INTERFACE -Wall -Wextra -Wno-unknown-pragmas)
+# No code reads errno after a math call or traps on floating-point exceptions; without these
+# the compiler keeps std::sqrt's branch to the errno-setting call and will not vectorise the
+# contact kernel's square roots and divisions. Values are the same (IEEE, correctly rounded).
+target_compile_options(demcal_warnings INTERFACE -fno-math-errno -fno-trapping-math)
 if(DEMCAL_SANITIZE)
   target_compile_options(demcal_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer)
   target_link_options(demcal_warnings INTERFACE -fsanitize=address,undefined)

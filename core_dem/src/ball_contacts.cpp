@@ -31,6 +31,7 @@ void BallContacts::rebuild(const std::vector<std::uint64_t>& pairs) {
   next.i.reserve(cap);
   next.j.reserve(cap);
   next.shear.reserve(cap);
+  next.fn.reserve(cap);
   if (bonds) {
     next.bonded.reserve(cap);
     next.bond_fn.reserve(cap);
@@ -43,6 +44,10 @@ void BallContacts::rebuild(const std::vector<std::uint64_t>& pairs) {
     next.i.push_back(pair_first(key));
     next.j.push_back(pair_second(key));
     next.shear.push_back(old < old_n ? shear[old] : Vec3{});
+    // fn marks a slot that touched last step: the contact kernels clear the history of a
+    // slot whose pair has come apart only where it is set, so it follows its pair too
+    // (zeroed here, a pair that separated in a rebuild's step kept its stale shear).
+    next.fn.push_back(old < old_n ? fn[old] : 0.0);
     if (bonds) {
       const bool has = old < old_n && bonded[old];
       next.bonded.push_back(has ? 1 : 0);
@@ -69,6 +74,7 @@ void BallContacts::rebuild(const std::vector<std::uint64_t>& pairs) {
   i.swap(next.i);
   j.swap(next.j);
   shear.swap(next.shear);
+  fn.swap(next.fn);
   if (bonds) {
     bonded.swap(next.bonded);
     bond_fn.swap(next.bond_fn);
@@ -79,7 +85,6 @@ void BallContacts::rebuild(const std::vector<std::uint64_t>& pairs) {
   resize_all(n, force);
   resize_all(n, damp_n);
   resize_all(n, damp_s);
-  resize_all(n, fn);
   resize_all(n, broke);
 }
 

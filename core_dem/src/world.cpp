@@ -9,6 +9,16 @@
 
 #include <algorithm>
 #include <cmath>
+// GCC 12 reports its own AVX-512 intrinsics' placeholder operands as maybe-uninitialized
+// (a false positive inside the header): silenced for that header only.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
+#include <experimental/simd>
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic pop
+#endif
 #include <limits>
 #include <numbers>
 #include <sstream>
@@ -116,6 +126,8 @@ void World::rebuild() {
   search_.find_pairs(bodies.pos, bodies.radius, skin_, pairs_, step_threads());
   if (!clumps.empty()) drop_clump_internal_pairs();
   contacts_.rebuild(pairs_);
+  // The bond-free kernel's moments are per slot and zero while apart; slots have moved.
+  slot_torque_.assign(contacts_.has_bonds() ? 0 : 2 * contacts_.size(), Vec3{});
   owned_.valid = false;
   acc_force_.assign(n, Vec3{});
   acc_torque_.assign(n, Vec3{});
@@ -329,7 +341,9 @@ struct SlotCtx {
   Vec3* acc_t;
 };
 
-// One ball-ball slot: its force and moments from the pair's state and history. Scatter adds
+// One ball-ball slot: its force and moments from the pair's state and history. Scenes with
+// bonds run it; bond-free scenes run linear_chunk below, which must give the same bits
+// (Assembly.VectorisedBondFreeKernelMatchesTheScalarKernelBitwise). Scatter adds
 // them onto the two bodies' sums (slot order is each body's summation order); otherwise the
 // moments on i and j go to tq[0], tq[1] (the force is stored in the slot either way) for a
 // later, ordered addition.
@@ -440,6 +454,191 @@ template <bool Bonds, bool Scatter>
     tq[1] = t_j;
   }
   C.fn[c] = fn_lin;
+}
+
+// The bond-free kernel, kLanes slots at a time: slot_force<false>'s formulas written
+// branch-free over lanes (every arm is computed and the lane's result selected), so the
+// compiler vectorises them. Outputs: the slot's state (shear, force, fn) and its moments on
+// i and j in tq[2c], tq[2c + 1]; nothing is added to bodies here. Every bond-free slot goes
+// through this code (a short chunk repeats its last slot in the spare lanes and drops their
+// results), so a slot's bits do not depend on how the slots are split among threads.
+using VD = std::experimental::native_simd<double>;
+constexpr std::size_t kLanes = VD::size();
+using VM = VD::mask_type;
+
+// Three lanes-wide components: a Vec3 per lane.
+struct V3 {
+  VD x, y, z;
+};
+[[gnu::always_inline]] inline V3 operator+(const V3& a, const V3& b) {
+  return {a.x + b.x, a.y + b.y, a.z + b.z};
+}
+[[gnu::always_inline]] inline V3 operator-(const V3& a, const V3& b) {
+  return {a.x - b.x, a.y - b.y, a.z - b.z};
+}
+[[gnu::always_inline]] inline V3 operator*(const V3& a, const VD& s) {
+  return {a.x * s, a.y * s, a.z * s};
+}
+[[gnu::always_inline]] inline VD dot(const V3& a, const V3& b) {
+  return a.x * b.x + a.y * b.y + a.z * b.z;
+}
+[[gnu::always_inline]] inline V3 cross(const V3& a, const V3& b) {
+  return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
+}
+// c ? a : b per lane.
+[[gnu::always_inline]] inline VD select(const VM& c, const VD& a, const VD& b) {
+  VD r = b;
+  std::experimental::where(c, r) = a;
+  return r;
+}
+[[gnu::always_inline]] inline V3 select(const VM& c, const V3& a, const V3& b) {
+  return {select(c, a.x, b.x), select(c, a.y, b.y), select(c, a.z, b.z)};
+}
+template <class F>
+[[gnu::always_inline]] inline VD lanes(F&& f) {
+  return VD([&](auto k) { return f(static_cast<std::size_t>(k)); });
+}
+// v[idx[k] * stride] per lane, for a lane index array. (AVX-512 hardware gathers here were
+// measured within noise of these element loads: 12.50 against 12.29 M ball-steps/s.)
+[[gnu::always_inline]] inline VD gather(const double* v, const std::uint32_t* idx,
+                                        std::size_t stride = 1) {
+  return lanes([&](std::size_t k) { return v[static_cast<std::size_t>(idx[k]) * stride]; });
+}
+[[gnu::always_inline]] inline V3 gather3(const Vec3* v, const std::uint32_t* idx) {
+  const double* p = &v[0].x;
+  return {gather(p, idx, 3), gather(p + 1, idx, 3), gather(p + 2, idx, 3)};
+}
+
+// Lanes k < m take slots[k]; the spare lanes repeat slots[m - 1] and their results are dropped.
+[[gnu::always_inline]] inline void linear_chunk(BallContacts& C, const std::uint32_t* slots,
+                                                std::size_t m, const SlotCtx& x, Vec3* tq,
+                                                long& bad) {
+  std::uint32_t cc[kLanes], ii[kLanes], jj[kLanes];
+  for (std::size_t k = 0; k < kLanes; ++k) {
+    cc[k] = slots[k < m ? k : m - 1];
+    ii[k] = C.i[cc[k]];
+    jj[k] = C.j[cc[k]];
+  }
+  const V3 d = gather3(x.pos, jj) - gather3(x.pos, ii);
+  const VD ri = gather(x.rad, ii), rj = gather(x.rad, jj);
+  const V3 vrel = gather3(x.vel, jj) - gather3(x.vel, ii);
+  const V3 oi = gather3(x.omg, ii), oj = gather3(x.omg, jj);
+  const V3 v = gather3(C.shear.data(), cc);
+  const VD zero = 0.0, one = 1.0;
+  const VD dn = x.dashpot_n ? gather(C.damp_n.data(), cc) : zero;
+  const VD ds = x.dashpot_s ? gather(C.damp_s.data(), cc) : zero;
+  const double dt = x.dt;
+
+  const VD dist2 = dot(d, d);
+  const VD rsum = ri + rj;
+  // A pair apart (or exactly touching) gives zero everywhere, as in slot_force.
+  const VM touch = dist2 < rsum * rsum;
+  const VD d2 = select(touch, dist2, one);  // keeps the spare lanes' arithmetic finite
+  const VD inv_d2 = one / d2;
+  const VD dist = std::experimental::sqrt(d2);
+  const V3 n = d * (one / dist);
+  const VD gap = dist - rsum;
+  const VD ai = ri + 0.5 * gap, aj = rj + 0.5 * gap;
+  const V3 vc = vrel - cross(oj, n) * aj - cross(oi, n) * ai;
+  const VD vn = dot(vc, n);
+  const V3 vt = vc - n * vn;
+  const VD spin_d = 0.5 * dt * dot(oi + oj, d);
+  const VM in = touch && gap < zero;
+  const VD overlap = select(in, -gap, zero);
+  // overlap_limit and ball_ball_springs, lane by lane.
+  const VD rmin = std::experimental::min(ri, rj);
+  const VD mean = 0.5 * rsum;
+  const VD limit = x.max_frac * select(mean < 2.0 * rmin, mean, 2.0 * rmin);
+  const VM over = in && overlap > limit;
+  VD kn = x.law.kn_direct, ks = x.law.ks_direct;
+  if (!x.law.direct_stiffness) {
+    kn = std::numbers::pi * rmin * rmin * x.law.effective_modulus * (one / rsum);
+    ks = kn * (1.0 / x.law.kappa);
+  }
+  const VD fn_lin = kn * overlap;
+  const VD fn_tot = x.dashpot_n ? fn_lin - dn * vn : fn_lin;
+  // rotate_into_plane_d, every arm computed.
+  const VD mag2 = dot(v, v);
+  const VM has = mag2 != zero;
+  const VD inv_mag2 = one / select(has, mag2, one);
+  V3 t = v - d * (dot(v, d) * inv_d2);
+  t = t + cross(d, t) * (spin_d * inv_d2);
+  const VD t2 = dot(t, t);
+  const VD e = (mag2 - t2) * inv_mag2;
+  const VD series = 1.0 + e * (0.5 + e * (0.375 + e * 0.3125));
+  const VM small = std::experimental::abs(e) < 1e-4;
+  VD factor = series;
+  if (!std::experimental::all_of(small || !has)) {  // the exact formula only where it is needed
+    const VM t_pos = t2 > zero;
+    const VD exact = select(t_pos, std::experimental::sqrt(mag2 / select(t_pos, t2, one)), zero);
+    factor = select(small, series, exact);
+  }
+  const V3 rot = select(has, t * factor, v);
+  V3 fs = rot - vt * (ks * dt);
+  const VD fs_max = x.law.friction * fn_lin;
+  const VD fs2 = dot(fs, fs);
+  const VM sliding = fs2 > fs_max * fs_max;
+  const V3 z3{zero, zero, zero};
+  if (std::experimental::any_of(sliding && in)) {
+    const VM fs_pos = fs2 > zero;
+    const VD cap = fs_max / std::experimental::sqrt(select(fs_pos, fs2, one));
+    fs = select(sliding, select(fs_pos, fs * cap, z3), fs);
+  }
+  V3 f = n * fn_tot + fs;
+  if (x.dashpot_s) f = select(sliding, f, f - vt * ds);
+  f = select(in, f, z3);
+  fs = select(in, fs, z3);
+  const V3 nxf = cross(n, f);
+  const V3 t_i = nxf * (-ai), t_j = nxf * (-aj);
+  const VD fn_out = select(in, fn_lin, zero);
+  for (std::size_t k = 0; k < m; ++k) {
+    const std::size_t c = cc[k];
+    C.shear[c] = {fs.x[k], fs.y[k], fs.z[k]};
+    C.force[c] = {f.x[k], f.y[k], f.z[k]};
+    C.fn[c] = fn_out[k];
+    tq[2 * c] = {t_i.x[k], t_i.y[k], t_i.z[k]};
+    tq[2 * c + 1] = {t_j.x[k], t_j.y[k], t_j.z[k]};
+  }
+  if (std::experimental::any_of(over)) {
+    for (std::size_t k = 0; k < m; ++k)
+      if (over[k]) bad = std::min(bad, static_cast<long>(cc[k]));
+  }
+}
+
+// The bond-free pass over slots [c0, c1): first the pairs that touch (dist < ri + rj) are
+// listed in act (ascending; the count is returned), and a slot that touched last step but
+// not now gets its outputs zeroed (fn != 0 marks it; every other slot's are zero already);
+// then the listed slots go through linear_chunk. Only the listed slots have anything to add
+// to their bodies.
+inline std::size_t linear_slots(BallContacts& C, std::size_t c0, std::size_t c1,
+                                const SlotCtx& x, Vec3* tq, std::uint32_t* act, long& bad) {
+  std::size_t na = 0;
+  for (std::size_t c = c0; c < c1; c += kLanes) {
+    const std::size_t m = std::min(kLanes, c1 - c);
+    std::uint32_t ii[kLanes], jj[kLanes];
+    for (std::size_t k = 0; k < kLanes; ++k) {
+      const std::size_t s = c + (k < m ? k : m - 1);
+      ii[k] = C.i[s];
+      jj[k] = C.j[s];
+    }
+    const V3 d = gather3(x.pos, jj) - gather3(x.pos, ii);
+    const VD rsum = gather(x.rad, ii) + gather(x.rad, jj);
+    const VM touch = dot(d, d) < rsum * rsum;
+    for (std::size_t k = 0; k < m; ++k) {
+      const std::size_t s = c + k;
+      if (touch[k]) {
+        act[na++] = static_cast<std::uint32_t>(s);
+      } else if (C.fn[s] != 0.0) {
+        C.shear[s] = Vec3{};
+        C.force[s] = Vec3{};
+        C.fn[s] = 0.0;
+        tq[2 * s] = tq[2 * s + 1] = Vec3{};
+      }
+    }
+  }
+  for (std::size_t k = 0; k < na; k += kLanes)
+    linear_chunk(C, act + k, std::min(kLanes, na - k), x, tq, bad);
+  return na;
 }
 
 // What the body pass reads and writes, gathered once per step.
@@ -660,7 +859,25 @@ void World::ball_ball_forces() {
   BallContacts& C = contacts_;
   long bad = std::numeric_limits<long>::max();
   long broken = 0;
-  for (std::size_t c = 0; c < nc; ++c) slot_force<Bonds, true>(C, c, x, bad, broken);
+  if constexpr (Bonds) {
+    for (std::size_t c = 0; c < nc; ++c) slot_force<Bonds, true>(C, c, x, bad, broken);
+  } else {
+    // The vectorised pass, then the additions in slot order (each body's summation order).
+    slot_torque_.resize(2 * nc);
+    slot_active_.resize(nc);
+    Vec3* tq = slot_torque_.data();
+    const std::size_t na = linear_slots(C, 0, nc, x, tq, slot_active_.data(), bad);
+    if (bad == std::numeric_limits<long>::max()) {
+      for (std::size_t a = 0; a < na; ++a) {
+        const std::uint32_t c = slot_active_[a];
+        const std::uint32_t i = C.i[c], j = C.j[c];
+        x.acc_f[i] += C.force[c] * -1.0;
+        x.acc_t[i] += tq[2 * c];
+        x.acc_f[j] += C.force[c] * 1.0;
+        x.acc_t[j] += tq[2 * c + 1];
+      }
+    }
+  }
   bonds_broken_ += broken;
   if (bad != std::numeric_limits<long>::max()) {
     std::fill(acc_force_.begin(), acc_force_.end(), Vec3{});
@@ -733,6 +950,11 @@ void World::owned_step() {
   owned_.max_d2.assign(static_cast<std::size_t>(nt), 0.0);
   Vec3* acc_f = acc_force_.data();
   Vec3* acc_t = acc_torque_.data();
+  if constexpr (!Bonds) {
+    slot_torque_.resize(2 * C.size());
+    slot_active_.resize(C.size());
+    owned_.n_active.assign(static_cast<std::size_t>(nt), 0);
+  }
   // The team may be smaller than nt (a nested region, e.g. inside a parallel loop over tests,
   // gets one thread): each thread then takes ranges tid, tid + team, ...
 #pragma omp parallel num_threads(nt)
@@ -740,6 +962,40 @@ void World::owned_step() {
     const std::size_t tid = static_cast<std::size_t>(omp_get_thread_num());
     const std::size_t team = static_cast<std::size_t>(omp_get_num_threads());
     const std::size_t T = static_cast<std::size_t>(nt);
+    if constexpr (!Bonds) {
+      // Bond-free: every range's slots through the vectorised pass, then (after the
+      // barrier) each range adds its incoming crossing slots and its own slots in order.
+      Vec3* tq = slot_torque_.data();
+      std::uint32_t* act = slot_active_.data();
+      for (std::size_t t = tid; t < T; t += team) {
+        long bad = none;
+        owned_.n_active[t] = linear_slots(C, owned_.slot_begin[t], owned_.slot_begin[t + 1], sx,
+                                          tq, act + owned_.slot_begin[t], bad);
+        owned_.bad_slot[t] = bad;
+      }
+#pragma omp barrier
+      for (std::size_t t = tid; t < T; t += team) {
+        for (const Owned::Incoming& in : owned_.incoming[t]) {
+          const std::uint32_t j = C.j[in.slot];
+          acc_f[j] += C.force[in.slot] * 1.0;
+          acc_t[j] += tq[2 * static_cast<std::size_t>(in.slot) + 1];
+        }
+        // Apart crossing slots add zeros, which leave the sums unchanged (a sum starts at
+        // +0 and so is never -0).
+        const std::uint32_t b_end = static_cast<std::uint32_t>(owned_.body_begin[t + 1]);
+        const std::uint32_t* own = act + owned_.slot_begin[t];
+        for (std::size_t a = 0; a < owned_.n_active[t]; ++a) {
+          const std::uint32_t c = own[a];
+          const std::uint32_t i = C.i[c], j = C.j[c];
+          acc_f[i] += C.force[c] * -1.0;
+          acc_t[i] += tq[2 * c];
+          if (j < b_end) {
+            acc_f[j] += C.force[c] * 1.0;
+            acc_t[j] += tq[2 * c + 1];
+          }
+        }
+      }
+    } else {
     // Phase 1 writes only the slots' own state and their moments, so the crossing slots of
     // all ranges are shared out evenly (in Morton order they are mostly range 0's: j > i).
     {
@@ -781,6 +1037,7 @@ void World::owned_step() {
       owned_.bad_slot[t] = bad;
       owned_.broken[t] = broken;
     }
+    }  // Bonds
 #pragma omp barrier
     long any_bad = none;
     for (long v : owned_.bad_slot) any_bad = std::min(any_bad, v);

@@ -168,6 +168,10 @@ class World {
   // One-thread steps: contact force and moment sums per body, added in slot order by the
   // contact loop and consumed (and zeroed) by the body pass.
   std::vector<Vec3> acc_force_, acc_torque_;
+  // Bond-free kernel: per slot, the moments on i and on j (zero while apart), and the
+  // touching slots of the step (per owned range, from its first slot).
+  std::vector<Vec3> slot_torque_;
+  std::vector<std::uint32_t> slot_active_;
   double skin_ = 0.0;
   double dt_ = 0.0;
   double time_ = 0.0;
@@ -214,6 +218,7 @@ class World {
     std::vector<std::uint32_t> cross_all;        // every thread's crossings, in order
     std::vector<Vec3> cross_torque;              // per crossing: moment on i, on j
     std::vector<long> bad_slot, bad_body, broken;
+    std::vector<std::size_t> n_active;  // bond-free: touching slots per range
     std::vector<double> max_d2;
   };
   Owned owned_;
