@@ -4,9 +4,9 @@
 build: "gcc 12.2.0, NDEBUG, FMA, AVX2, AVX512F, glibc 2.36, AMD EPYC"
 balls: 567
 bonds_installed: 1945
-steps: 11566
+steps: 11865
 loops: 2
-q_f: 2768777.5988892643          # Pa
-eps_v_end: -0.1073698634527048
-sigma_3_final: 799328.79143060092  # Pa, last shearing sample
-G_mean: 771743428.40861225       # Pa, mean over the loops
+q_f: 3015293.1325280992          # Pa
+eps_v_end: -0.11641583308422793
+sigma_3_final: 799607.9341989978  # Pa, last shearing sample
+G_mean: 697564307.06544375       # Pa, mean over the loops
