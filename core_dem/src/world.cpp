@@ -1,7 +1,7 @@
 // Time stepping of the World: rebuild when any body has moved half the skin, ball-ball forces
-// per slot (each computed once) added onto their two bodies in slot order, a per-body pass
-// that adds wall contacts, gravity and local damping and integrates (central differences),
-// then the walls. Several threads run the owned step (owned_step), whose every sum keeps the
+// per slot (each computed once, by a vectorised kernel) added onto their two bodies in slot
+// order, a per-body pass that adds wall contacts, gravity and local damping and integrates
+// (central differences), then the walls. Several threads run the owned step (owned_step), whose every sum keeps the
 // one-thread order, so results do not depend on the thread count.
 #include "demcal/dem/world.hpp"
 
@@ -45,6 +45,7 @@ int World::step_threads() const {
   // Inside a parallel region that cannot nest (a loop over tests, say) a region gets one
   // thread, and the one-thread path is the faster way to use it.
   if (omp_in_parallel() && omp_get_active_level() >= omp_get_max_active_levels()) return 1;
+  if (settings.reference_kernel) return 1;
   if (settings.threads > 0) return settings.threads;
   if (bodies.size() < WorldSettings::kSerialBelow) return 1;
   return omp_get_max_threads();
@@ -127,7 +128,7 @@ void World::rebuild() {
   if (!clumps.empty()) drop_clump_internal_pairs();
   contacts_.rebuild(pairs_);
   // The bond-free kernel's moments are per slot and zero while apart; slots have moved.
-  slot_torque_.assign(contacts_.has_bonds() ? 0 : 2 * contacts_.size(), Vec3{});
+  slot_torque_.assign(2 * contacts_.size(), Vec3{});
   owned_.valid = false;
   acc_force_.assign(n, Vec3{});
   acc_torque_.assign(n, Vec3{});
@@ -341,15 +342,13 @@ struct SlotCtx {
   Vec3* acc_t;
 };
 
-// One ball-ball slot: its force and moments from the pair's state and history. Scenes with
-// bonds run it; bond-free scenes run linear_chunk below, which must give the same bits
-// (Assembly.VectorisedBondFreeKernelMatchesTheScalarKernelBitwise). Scatter adds
-// them onto the two bodies' sums (slot order is each body's summation order); otherwise the
-// moments on i and j go to tq[0], tq[1] (the force is stored in the slot either way) for a
-// later, ordered addition.
-template <bool Bonds, bool Scatter>
+// One ball-ball slot, scalar: its force and moments from the pair's state and history,
+// added onto the two bodies' sums (slot order is each body's summation order). This is the
+// reference kernel (WorldSettings::reference_kernel); steps run slot_chunk below, which must
+// give the same bits (Assembly.VectorisedKernelMatchesTheScalarKernelBitwise).
+template <bool Bonds>
 [[gnu::always_inline]] inline void slot_force(BallContacts& C, std::size_t c, const SlotCtx& x,
-                                              long& bad, long& broken, Vec3* tq = nullptr) {
+                                              long& bad, long& broken) {
   const std::uint32_t i = C.i[c], j = C.j[c];
   const Vec3 d = x.pos[j] - x.pos[i];
   const double dist2 = norm2(d);
@@ -369,7 +368,6 @@ template <bool Bonds, bool Scatter>
       C.force[c] = Vec3{};
       C.fn[c] = 0.0;
     }
-    if constexpr (!Scatter) tq[0] = tq[1] = Vec3{};
     return;
   }
   // 1 / |d|^2 (for the shear rotation) runs beside the sqrt. n keeps 1 / |d|: the product
@@ -444,24 +442,15 @@ template <bool Bonds, bool Scatter>
   C.force[c] = f;
   const Vec3 t_i = nxf * (-ai) - moment_j;
   const Vec3 t_j = nxf * (-aj) + moment_j;
-  if constexpr (Scatter) {
-    x.acc_f[i] += f * -1.0;
-    x.acc_t[i] += t_i;
-    x.acc_f[j] += f * 1.0;
-    x.acc_t[j] += t_j;
-  } else {
-    tq[0] = t_i;
-    tq[1] = t_j;
-  }
+  x.acc_f[i] += f * -1.0;
+  x.acc_t[i] += t_i;
+  x.acc_f[j] += f * 1.0;
+  x.acc_t[j] += t_j;
   C.fn[c] = fn_lin;
 }
 
-// The bond-free kernel, kLanes slots at a time: slot_force<false>'s formulas written
-// branch-free over lanes (every arm is computed and the lane's result selected), so the
-// compiler vectorises them. Outputs: the slot's state (shear, force, fn) and its moments on
-// i and j in tq[2c], tq[2c + 1]; nothing is added to bodies here. Every bond-free slot goes
-// through this code (a short chunk repeats its last slot in the spare lanes and drops their
-// results), so a slot's bits do not depend on how the slots are split among threads.
+// The vectorised kernel's lanes: the machine's native width (8 doubles with AVX-512, 2 with
+// SSE2). Lanes are independent, so the width changes speed only, never a value.
 using VD = std::experimental::native_simd<double>;
 constexpr std::size_t kLanes = VD::size();
 using VM = VD::mask_type;
@@ -509,10 +498,45 @@ template <class F>
   return {gather(p, idx, 3), gather(p + 1, idx, 3), gather(p + 2, idx, 3)};
 }
 
-// Lanes k < m take slots[k]; the spare lanes repeat slots[m - 1] and their results are dropped.
-[[gnu::always_inline]] inline void linear_chunk(BallContacts& C, const std::uint32_t* slots,
-                                                std::size_t m, const SlotCtx& x, Vec3* tq,
-                                                long& bad) {
+// rotate_into_plane_d lane by lane, every arm computed (the exact formula only where a
+// lane needs it).
+[[gnu::always_inline]] inline V3 rotate_lanes(const V3& v, const V3& d, const VD& inv_d2,
+                                              const VD& spin_d) {
+  const VD zero = 0.0, one = 1.0;
+  const VD mag2 = dot(v, v);
+  const VM has = mag2 != zero;
+  const VD inv_mag2 = one / select(has, mag2, one);
+  V3 t = v - d * (dot(v, d) * inv_d2);
+  t = t + cross(d, t) * (spin_d * inv_d2);
+  const VD t2 = dot(t, t);
+  const VD e = (mag2 - t2) * inv_mag2;
+  const VD series = 1.0 + e * (0.5 + e * (0.375 + e * 0.3125));
+  const VM small = std::experimental::abs(e) < 1e-4;
+  VD factor = series;
+  if (!std::experimental::all_of(small || !has)) {
+    const VM t_pos = t2 > zero;
+    const VD exact = select(t_pos, std::experimental::sqrt(mag2 / select(t_pos, t2, one)), zero);
+    factor = select(small, series, exact);
+  }
+  return select(has, t * factor, v);
+}
+
+template <class T>
+[[gnu::always_inline]] inline VD gather_from(const std::vector<T>& v, const std::uint32_t* idx) {
+  return lanes([&](std::size_t k) { return static_cast<double>(v[idx[k]]); });
+}
+
+// The contact kernel, kLanes slots at a time: slot_force's formulas written branch-free over
+// lanes (every arm computed and the lane's result selected), so the compiler vectorises
+// them. Lanes k < m take slots[k]; the spare lanes repeat slots[m - 1] and their results are
+// dropped. Outputs: the slot's state and its moments on i and j in tq[2c], tq[2c + 1];
+// nothing is added to bodies here. Every slot a step computes goes through this code, so a
+// slot's bits do not depend on how the slots are split among threads, and they are
+// slot_force's (Assembly.VectorisedKernelMatchesTheScalarKernelBitwise).
+template <bool Bonds>
+[[gnu::always_inline]] inline void slot_chunk(BallContacts& C, const std::uint32_t* slots,
+                                              std::size_t m, const SlotCtx& x, Vec3* tq,
+                                              long& bad, long& broken) {
   std::uint32_t cc[kLanes], ii[kLanes], jj[kLanes];
   for (std::size_t k = 0; k < kLanes; ++k) {
     cc[k] = slots[k < m ? k : m - 1];
@@ -527,13 +551,15 @@ template <class F>
   const VD zero = 0.0, one = 1.0;
   const VD dn = x.dashpot_n ? gather(C.damp_n.data(), cc) : zero;
   const VD ds = x.dashpot_s ? gather(C.damp_s.data(), cc) : zero;
+  VM bonded(false);
+  if constexpr (Bonds) bonded = gather_from(C.bonded, cc) != zero;
   const double dt = x.dt;
 
   const VD dist2 = dot(d, d);
   const VD rsum = ri + rj;
-  // A pair apart (or exactly touching) gives zero everywhere, as in slot_force.
+  // A pair apart (or exactly touching) and not bonded gives zero everywhere.
   const VM touch = dist2 < rsum * rsum;
-  const VD d2 = select(touch, dist2, one);  // keeps the spare lanes' arithmetic finite
+  const VD d2 = select(touch || bonded, dist2, one);  // keeps the spare lanes finite
   const VD inv_d2 = one / d2;
   const VD dist = std::experimental::sqrt(d2);
   const V3 n = d * (one / dist);
@@ -550,35 +576,19 @@ template <class F>
   const VD mean = 0.5 * rsum;
   const VD limit = x.max_frac * select(mean < 2.0 * rmin, mean, 2.0 * rmin);
   const VM over = in && overlap > limit;
+  const VD inv_len = (Bonds || !x.law.direct_stiffness) ? one / rsum : zero;
   VD kn = x.law.kn_direct, ks = x.law.ks_direct;
   if (!x.law.direct_stiffness) {
-    kn = std::numbers::pi * rmin * rmin * x.law.effective_modulus * (one / rsum);
+    kn = std::numbers::pi * rmin * rmin * x.law.effective_modulus * inv_len;
     ks = kn * (1.0 / x.law.kappa);
   }
   const VD fn_lin = kn * overlap;
   const VD fn_tot = x.dashpot_n ? fn_lin - dn * vn : fn_lin;
-  // rotate_into_plane_d, every arm computed.
-  const VD mag2 = dot(v, v);
-  const VM has = mag2 != zero;
-  const VD inv_mag2 = one / select(has, mag2, one);
-  V3 t = v - d * (dot(v, d) * inv_d2);
-  t = t + cross(d, t) * (spin_d * inv_d2);
-  const VD t2 = dot(t, t);
-  const VD e = (mag2 - t2) * inv_mag2;
-  const VD series = 1.0 + e * (0.5 + e * (0.375 + e * 0.3125));
-  const VM small = std::experimental::abs(e) < 1e-4;
-  VD factor = series;
-  if (!std::experimental::all_of(small || !has)) {  // the exact formula only where it is needed
-    const VM t_pos = t2 > zero;
-    const VD exact = select(t_pos, std::experimental::sqrt(mag2 / select(t_pos, t2, one)), zero);
-    factor = select(small, series, exact);
-  }
-  const V3 rot = select(has, t * factor, v);
-  V3 fs = rot - vt * (ks * dt);
+  const V3 z3{zero, zero, zero};
+  V3 fs = rotate_lanes(v, d, inv_d2, spin_d) - vt * (ks * dt);
   const VD fs_max = x.law.friction * fn_lin;
   const VD fs2 = dot(fs, fs);
   const VM sliding = fs2 > fs_max * fs_max;
-  const V3 z3{zero, zero, zero};
   if (std::experimental::any_of(sliding && in)) {
     const VM fs_pos = fs2 > zero;
     const VD cap = fs_max / std::experimental::sqrt(select(fs_pos, fs2, one));
@@ -588,8 +598,48 @@ template <class F>
   if (x.dashpot_s) f = select(sliding, f, f - vt * ds);
   f = select(in, f, z3);
   fs = select(in, fs, z3);
+  V3 moment_j = z3;
+  [[maybe_unused]] VM broke(false), held(false);
+  [[maybe_unused]] VD bfn = zero, bmt = zero;
+  [[maybe_unused]] V3 bfs = z3, bmb = z3;
+  if constexpr (Bonds) {
+    if (std::experimental::any_of(bonded)) {
+      const ParallelBondLaw& blaw = x.blaw;
+      // bond_geometry, lane by lane.
+      const VD rb = blaw.radius_multiplier * rmin;
+      const VD area = std::numbers::pi * rb * rb;
+      const VD inertia = 0.25 * std::numbers::pi * rb * rb * rb * rb;
+      const VD polar = 2.0 * inertia;
+      const VD inv_r = one / select(bonded, rb, one);
+      const VD inv_r3_pi = inv_r * inv_r * inv_r * std::numbers::inv_pi;
+      const VD inv_area = inv_r * inv_r * std::numbers::inv_pi;
+      const VD radius_by_i = 4.0 * inv_r3_pi, radius_by_j = 2.0 * inv_r3_pi;
+      const VD bkn = blaw.effective_modulus * inv_len;
+      const VD bks = bkn * (1.0 / blaw.kappa);
+      bfn = gather(C.bond_fn.data(), cc) + bkn * area * vn * dt;
+      bfs = rotate_lanes(gather3(C.bond_fs.data(), cc), d, inv_d2, spin_d) - vt * (bks * area * dt);
+      const V3 dtheta = (oj - oi) * VD(dt);
+      const VD dtheta_t = dot(dtheta, n);
+      const V3 dtheta_b = dtheta - n * dtheta_t;
+      bmt = gather(C.bond_mt.data(), cc) - bks * polar * dtheta_t;
+      bmb = rotate_lanes(gather3(C.bond_mb.data(), cc), d, inv_d2, spin_d) -
+            dtheta_b * (bkn * inertia);
+      // bond_fails, lane by lane.
+      const VD sigma_n = bfn * inv_area;
+      const VD r_t = blaw.tensile_strength - sigma_n;
+      const VD a_t = blaw.moment_factor * radius_by_i;
+      const VM fail_t = r_t <= zero || a_t * a_t * dot(bmb, bmb) >= r_t * r_t;
+      const VD r_s = blaw.cohesion - sigma_n * x.tan_fa -
+                     blaw.moment_factor * std::experimental::abs(bmt) * radius_by_j;
+      const VM fail_s = r_s <= zero || inv_area * inv_area * dot(bfs, bfs) >= r_s * r_s;
+      broke = bonded && (fail_t || fail_s);
+      held = bonded && !broke;
+      f = select(held, f + (bfs - n * bfn), f);  // tension pulls j back toward i
+      moment_j = select(held, n * bmt + bmb, z3);
+    }
+  }
   const V3 nxf = cross(n, f);
-  const V3 t_i = nxf * (-ai), t_j = nxf * (-aj);
+  const V3 t_i = nxf * (-ai) - moment_j, t_j = nxf * (-aj) + moment_j;
   const VD fn_out = select(in, fn_lin, zero);
   for (std::size_t k = 0; k < m; ++k) {
     const std::size_t c = cc[k];
@@ -599,19 +649,40 @@ template <class F>
     tq[2 * c] = {t_i.x[k], t_i.y[k], t_i.z[k]};
     tq[2 * c + 1] = {t_j.x[k], t_j.y[k], t_j.z[k]};
   }
+  if constexpr (Bonds) {
+    for (std::size_t k = 0; k < m; ++k) {
+      const std::size_t c = cc[k];
+      C.broke[c] = broke[k] ? 1 : 0;
+      if (held[k]) {
+        C.bond_fn[c] = bfn[k];
+        C.bond_fs[c] = {bfs.x[k], bfs.y[k], bfs.z[k]};
+        C.bond_mt[c] = bmt[k];
+        C.bond_mb[c] = {bmb.x[k], bmb.y[k], bmb.z[k]};
+      } else if (broke[k]) {
+        C.bonded[c] = 0;
+        C.bond_fn[c] = 0.0;
+        C.bond_fs[c] = Vec3{};
+        C.bond_mt[c] = 0.0;
+        C.bond_mb[c] = Vec3{};
+        ++broken;
+      }
+    }
+  }
   if (std::experimental::any_of(over)) {
     for (std::size_t k = 0; k < m; ++k)
       if (over[k]) bad = std::min(bad, static_cast<long>(cc[k]));
   }
 }
 
-// The bond-free pass over slots [c0, c1): first the pairs that touch (dist < ri + rj) are
-// listed in act (ascending; the count is returned), and a slot that touched last step but
-// not now gets its outputs zeroed (fn != 0 marks it; every other slot's are zero already);
-// then the listed slots go through linear_chunk. Only the listed slots have anything to add
-// to their bodies.
-inline std::size_t linear_slots(BallContacts& C, std::size_t c0, std::size_t c1,
-                                const SlotCtx& x, Vec3* tq, std::uint32_t* act, long& bad) {
+// The contact pass over slots [c0, c1): first the slots with something to compute (the
+// pair touches, dist < ri + rj, or is bonded) are listed in act (ascending; the count is
+// returned), and any other slot whose outputs are not zero yet (it touched last step, fn
+// != 0, or its bond broke, broke != 0) gets them zeroed; then the listed slots go through
+// slot_chunk. Only the listed slots have anything to add to their bodies.
+template <bool Bonds>
+inline std::size_t contact_slots(BallContacts& C, std::size_t c0, std::size_t c1,
+                                 const SlotCtx& x, Vec3* tq, std::uint32_t* act, long& bad,
+                                 long& broken) {
   std::size_t na = 0;
   for (std::size_t c = c0; c < c1; c += kLanes) {
     const std::size_t m = std::min(kLanes, c1 - c);
@@ -626,18 +697,21 @@ inline std::size_t linear_slots(BallContacts& C, std::size_t c0, std::size_t c1,
     const VM touch = dot(d, d) < rsum * rsum;
     for (std::size_t k = 0; k < m; ++k) {
       const std::size_t s = c + k;
-      if (touch[k]) {
+      bool bonded = false, broke = false;
+      if constexpr (Bonds) bonded = C.bonded[s] != 0, broke = C.broke[s] != 0;
+      if (touch[k] || bonded) {
         act[na++] = static_cast<std::uint32_t>(s);
-      } else if (C.fn[s] != 0.0) {
+      } else if (C.fn[s] != 0.0 || broke) {
         C.shear[s] = Vec3{};
         C.force[s] = Vec3{};
         C.fn[s] = 0.0;
+        if constexpr (Bonds) C.broke[s] = 0;
         tq[2 * s] = tq[2 * s + 1] = Vec3{};
       }
     }
   }
   for (std::size_t k = 0; k < na; k += kLanes)
-    linear_chunk(C, act + k, std::min(kLanes, na - k), x, tq, bad);
+    slot_chunk<Bonds>(C, act + k, std::min(kLanes, na - k), x, tq, bad, broken);
   return na;
 }
 
@@ -859,14 +933,15 @@ void World::ball_ball_forces() {
   BallContacts& C = contacts_;
   long bad = std::numeric_limits<long>::max();
   long broken = 0;
-  if constexpr (Bonds) {
-    for (std::size_t c = 0; c < nc; ++c) slot_force<Bonds, true>(C, c, x, bad, broken);
+  if (settings.reference_kernel) {
+    for (std::size_t c = 0; c < nc; ++c) slot_force<Bonds>(C, c, x, bad, broken);
   } else {
     // The vectorised pass, then the additions in slot order (each body's summation order).
     slot_torque_.resize(2 * nc);
     slot_active_.resize(nc);
     Vec3* tq = slot_torque_.data();
-    const std::size_t na = linear_slots(C, 0, nc, x, tq, slot_active_.data(), bad);
+    const std::size_t na =
+        contact_slots<Bonds>(C, 0, nc, x, tq, slot_active_.data(), bad, broken);
     if (bad == std::numeric_limits<long>::max()) {
       for (std::size_t a = 0; a < na; ++a) {
         const std::uint32_t c = slot_active_[a];
@@ -928,11 +1003,10 @@ void World::sum_wall_blocks() {
 // body_begin[t+1]) and the slots whose i it owns (a contiguous range: slots are sorted by i).
 // A slot whose j belongs to a later thread "crosses". Each body sums its contact terms in slot
 // order, as on one thread, so the result is bitwise that of one thread:
-//  1. the threads compute the crossing slots (shared out evenly) and store their force and
-//     moments;
+//  1. each thread runs the contact kernel over its slots, storing forces and moments;
 //  2. (barrier) each thread adds the crossing slots that reach its bodies from earlier
-//     threads (their slots precede all of its own), then runs its own slots in order,
-//     computing and scattering the rest and adding the stored i side of its crossing ones;
+//     threads (their slots precede all of its own), then its own computed slots in order
+//     (a crossing one only on the i side);
 //  3. (barrier: an overlap stops the step before anything moves) it integrates its bodies,
 //     storing wall contacts per (body, wall);
 //  4. after the region the wall sums are formed in the fixed-block order of integrate().
@@ -950,11 +1024,9 @@ void World::owned_step() {
   owned_.max_d2.assign(static_cast<std::size_t>(nt), 0.0);
   Vec3* acc_f = acc_force_.data();
   Vec3* acc_t = acc_torque_.data();
-  if constexpr (!Bonds) {
-    slot_torque_.resize(2 * C.size());
-    slot_active_.resize(C.size());
-    owned_.n_active.assign(static_cast<std::size_t>(nt), 0);
-  }
+  slot_torque_.resize(2 * C.size());
+  slot_active_.resize(C.size());
+  owned_.n_active.assign(static_cast<std::size_t>(nt), 0);
   // The team may be smaller than nt (a nested region, e.g. inside a parallel loop over tests,
   // gets one thread): each thread then takes ranges tid, tid + team, ...
 #pragma omp parallel num_threads(nt)
@@ -962,26 +1034,28 @@ void World::owned_step() {
     const std::size_t tid = static_cast<std::size_t>(omp_get_thread_num());
     const std::size_t team = static_cast<std::size_t>(omp_get_num_threads());
     const std::size_t T = static_cast<std::size_t>(nt);
-    if constexpr (!Bonds) {
-      // Bond-free: every range's slots through the vectorised pass, then (after the
-      // barrier) each range adds its incoming crossing slots and its own slots in order.
+    // Every range's slots through the vectorised pass, then (after the barrier) each range
+    // adds its incoming crossing slots and its own listed slots in slot order.
+    {
       Vec3* tq = slot_torque_.data();
       std::uint32_t* act = slot_active_.data();
       for (std::size_t t = tid; t < T; t += team) {
-        long bad = none;
-        owned_.n_active[t] = linear_slots(C, owned_.slot_begin[t], owned_.slot_begin[t + 1], sx,
-                                          tq, act + owned_.slot_begin[t], bad);
+        long bad = none, broken = 0;
+        owned_.n_active[t] = contact_slots<Bonds>(C, owned_.slot_begin[t],
+                                                  owned_.slot_begin[t + 1], sx, tq,
+                                                  act + owned_.slot_begin[t], bad, broken);
         owned_.bad_slot[t] = bad;
+        owned_.broken[t] = broken;
       }
 #pragma omp barrier
       for (std::size_t t = tid; t < T; t += team) {
-        for (const Owned::Incoming& in : owned_.incoming[t]) {
-          const std::uint32_t j = C.j[in.slot];
-          acc_f[j] += C.force[in.slot] * 1.0;
-          acc_t[j] += tq[2 * static_cast<std::size_t>(in.slot) + 1];
-        }
-        // Apart crossing slots add zeros, which leave the sums unchanged (a sum starts at
+        // Unlisted crossing slots add zeros, which leave the sums unchanged (a sum starts at
         // +0 and so is never -0).
+        for (const std::uint32_t slot : owned_.incoming[t]) {
+          const std::uint32_t j = C.j[slot];
+          acc_f[j] += C.force[slot] * 1.0;
+          acc_t[j] += tq[2 * static_cast<std::size_t>(slot) + 1];
+        }
         const std::uint32_t b_end = static_cast<std::uint32_t>(owned_.body_begin[t + 1]);
         const std::uint32_t* own = act + owned_.slot_begin[t];
         for (std::size_t a = 0; a < owned_.n_active[t]; ++a) {
@@ -995,49 +1069,7 @@ void World::owned_step() {
           }
         }
       }
-    } else {
-    // Phase 1 writes only the slots' own state and their moments, so the crossing slots of
-    // all ranges are shared out evenly (in Morton order they are mostly range 0's: j > i).
-    {
-      long bad = none, broken = 0;
-      const std::size_t n_cross = owned_.cross_all.size();
-      const std::size_t k0 = n_cross * tid / team, k1 = n_cross * (tid + 1) / team;
-      for (std::size_t k = k0; k < k1; ++k)
-        slot_force<Bonds, false>(C, owned_.cross_all[k], sx, bad, broken,
-                                 owned_.cross_torque.data() + 2 * k);
-      for (std::size_t t = tid; t < T; t += team) {
-        owned_.bad_slot[t] = t == tid ? bad : none;
-        owned_.broken[t] = t == tid ? broken : 0;
-      }
     }
-#pragma omp barrier
-    for (std::size_t t = tid; t < T; t += team) {
-      long bad = owned_.bad_slot[t], broken = owned_.broken[t];
-      // Range t's crossing slots (ascending) and their stored moments.
-      const std::uint32_t* cross = owned_.cross_all.data() + owned_.cross_offset[t];
-      const std::size_t n_cross = owned_.cross_offset[t + 1] - owned_.cross_offset[t];
-      const Vec3* tq = owned_.cross_torque.data() + 2 * owned_.cross_offset[t];
-      for (const Owned::Incoming& in : owned_.incoming[t]) {
-        const std::uint32_t j = C.j[in.slot];
-        acc_f[j] += C.force[in.slot] * 1.0;
-        acc_t[j] += owned_.cross_torque[2 * static_cast<std::size_t>(in.cross) + 1];
-      }
-      std::size_t k = 0;
-      const std::size_t c_end = owned_.slot_begin[t + 1];
-      for (std::size_t c = owned_.slot_begin[t]; c < c_end; ++c) {
-        if (k < n_cross && cross[k] == c) {
-          const std::uint32_t i = C.i[c];
-          acc_f[i] += C.force[c] * -1.0;
-          acc_t[i] += tq[2 * k];
-          ++k;
-        } else {
-          slot_force<Bonds, true>(C, c, sx, bad, broken);
-        }
-      }
-      owned_.bad_slot[t] = bad;
-      owned_.broken[t] = broken;
-    }
-    }  // Bonds
 #pragma omp barrier
     long any_bad = none;
     for (long v : owned_.bad_slot) any_bad = std::min(any_bad, v);
@@ -1142,21 +1174,11 @@ void World::build_owned(int nt) {
   for (std::size_t r = 0; r < T; ++r)
     for (std::size_t b = owned_.body_begin[r]; b < owned_.body_begin[r + 1]; ++b)
       owner_of[b] = static_cast<std::uint32_t>(r);
-  owned_.cross_offset.assign(T + 1, 0);
-  owned_.cross_all.clear();
-  std::uint32_t n_cross = 0;
-  for (std::size_t r = 0; r < T; ++r) {
-    owned_.cross_offset[r] = n_cross;
+  for (std::size_t r = 0; r < T; ++r)
     for (std::size_t s = owned_.slot_begin[r]; s < owned_.slot_begin[r + 1]; ++s) {
       const std::uint32_t o = owner_of[C.j[s]];
-      if (o != r) {
-        owned_.cross_all.push_back(static_cast<std::uint32_t>(s));
-        owned_.incoming[o].push_back({static_cast<std::uint32_t>(s), n_cross++});
-      }
+      if (o != r) owned_.incoming[o].push_back(static_cast<std::uint32_t>(s));
     }
-  }
-  owned_.cross_offset[T] = n_cross;
-  owned_.cross_torque.assign(2 * static_cast<std::size_t>(n_cross), Vec3{});
   owned_.valid = true;
 }
 
@@ -1218,6 +1240,7 @@ long World::install_bonds(double bond_gap) {
     search_.find_pairs(bodies.pos, bodies.radius, bond_gap * 1.01, pairs_, step_threads());
     if (!clumps.empty()) drop_clump_internal_pairs();
     contacts_.rebuild(pairs_);
+    slot_torque_.assign(2 * contacts_.size(), Vec3{});
     owned_.valid = false;
     pos_at_rebuild_ = bodies.pos;
     max_disp_ = 0.0;

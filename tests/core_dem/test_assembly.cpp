@@ -143,15 +143,16 @@ TEST(Assembly, BitwiseIdenticalAtOneAndTwoThreads) {
 }
 
 
-// The bond-free contact pass is a vectorised kernel; the bonded pass is the scalar
-// slot_force. With a bond law present but no bond installed (the balls start apart), a
-// scene runs the scalar kernel on exactly the same linear formulas, so the two runs must
-// agree bit for bit (reference: the scalar kernel, which the contact-law tests check
-// against their analytic answers). Dashpots, the deformability stiffness rule, sliding,
-// rebuilds and contacts that open and close are all exercised; 1 and 2 threads.
-TEST(Assembly, VectorisedBondFreeKernelMatchesTheScalarKernelBitwise) {
-  auto run = [](bool scalar, int threads) {
+// The contact pass is a vectorised kernel; WorldSettings::reference_kernel runs the scalar
+// per-slot slot_force instead, which the contact-law and parallel-bond tests check against
+// their analytic answers. Both evaluate the same formulas in the same order, so the runs must
+// agree bit for bit (reference: the scalar kernel). Bond-free compaction first (dashpots,
+// the deformability stiffness rule, sliding, rebuilds, contacts opening and closing), then
+// bonds installed and loaded until some break; 1 and 2 threads.
+TEST(Assembly, VectorisedKernelMatchesTheScalarKernelBitwise) {
+  auto run = [](bool reference, int threads) {
     World w;
+    w.settings.reference_kernel = reference;
     w.settings.threads = threads;
     w.settings.gravity = {0, 0, -9.81};
     w.ball_law.effective_modulus = 1e8;
@@ -159,36 +160,46 @@ TEST(Assembly, VectorisedBondFreeKernelMatchesTheScalarKernelBitwise) {
     w.ball_law.friction = 0.3;
     w.ball_law.beta_n = 0.2;
     w.ball_law.beta_s = 0.1;
+    ParallelBondLaw b;
+    b.effective_modulus = 2e7;
+    b.kappa = 2.0;
+    b.tensile_strength = 2e4;
+    b.cohesion = 3e4;
+    b.friction_angle = 0.4;
+    b.radius_multiplier = 0.8;
+    b.moment_factor = 0.5;
+    w.bond_law = b;
     testing::add_box(w, 0.1, w.ball_law);
     testing::random_packing(w, 1000, 0.002, 0.006, 0.1, 4);
     w.planes[5].speed = 0.8;  // compacts the loose packing to about a third of its height
-    if (scalar) {
-      ParallelBondLaw b;
-      b.effective_modulus = 1e6;
-      b.tensile_strength = 1e4;
-      b.cohesion = 1e4;
-      w.bond_law = b;
-      EXPECT_EQ(w.install_bonds(0.0), 0);  // packed apart: bonds on, none installed
-      EXPECT_TRUE(w.contacts().has_bonds());
-    }
     w.step(9000);
-    return w;
+    const World bond_free = w;
+    w.install_bonds(3e-4);
+    w.planes[5].speed = 0.3;
+    w.step(3000);
+    return std::pair{bond_free, w};
   };
-  const World ref = run(true, 1);
-  EXPECT_GT(ref.rebuilds(), 1);
-  EXPECT_GT(ref.coordination_number(), 0.5);  // measured 0.79: ~400 pairs touch at the end
+  const auto [ref_free, ref] = run(true, 1);
+  EXPECT_GT(ref_free.rebuilds(), 1);
+  EXPECT_GT(ref_free.coordination_number(), 0.5);  // measured 0.79: ~400 pairs touch
+  EXPECT_GT(ref.bonds_broken(), 0);
+  EXPECT_GT(ref.bonds_intact(), 0);
+  auto same = [](const World& a, const World& b, const char* what, int threads) {
+    const std::size_t n = a.bodies.size();
+    ASSERT_EQ(b.bodies.size(), n);
+    EXPECT_EQ(std::memcmp(a.bodies.pos.data(), b.bodies.pos.data(), sizeof(Vec3) * n), 0)
+        << what << ", " << threads << " threads";
+    EXPECT_EQ(std::memcmp(a.bodies.vel.data(), b.bodies.vel.data(), sizeof(Vec3) * n), 0)
+        << what << ", " << threads << " threads";
+    EXPECT_EQ(std::memcmp(a.bodies.omega.data(), b.bodies.omega.data(), sizeof(Vec3) * n), 0)
+        << what << ", " << threads << " threads";
+    EXPECT_EQ(a.planes[5].normal_force, b.planes[5].normal_force) << what;
+    EXPECT_EQ(a.bonds_broken(), b.bonds_broken()) << what;
+  };
   for (int threads : {1, 2}) {
-    const World v = run(false, threads);
-    EXPECT_FALSE(v.contacts().has_bonds());
-    const std::size_t n = ref.bodies.size();
-    ASSERT_EQ(v.bodies.size(), n);
-    EXPECT_EQ(std::memcmp(v.bodies.pos.data(), ref.bodies.pos.data(), sizeof(Vec3) * n), 0)
-        << threads << " threads";
-    EXPECT_EQ(std::memcmp(v.bodies.vel.data(), ref.bodies.vel.data(), sizeof(Vec3) * n), 0)
-        << threads << " threads";
-    EXPECT_EQ(std::memcmp(v.bodies.omega.data(), ref.bodies.omega.data(), sizeof(Vec3) * n), 0)
-        << threads << " threads";
-    EXPECT_EQ(v.planes[5].normal_force, ref.planes[5].normal_force) << threads << " threads";
+    const auto [free, bonded] = run(false, threads);
+    same(ref_free, free, "bond-free", threads);
+    same(ref, bonded, "bonded", threads);
   }
 }
 

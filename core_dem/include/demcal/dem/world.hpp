@@ -43,6 +43,9 @@ struct WorldSettings {
   // oversubscribed cores make it far worse). Results do not depend on this.
   int threads = 0;
   static constexpr std::size_t kSerialBelow = 2000;
+  // The scalar per-slot contact kernel on one thread instead of the vectorised one: the
+  // reference the vectorised kernel is tested against (bit for bit). Slower; tests only.
+  bool reference_kernel = false;
   GuardSettings guards;  // escape, servo and energy guards between steps (guards.hpp)
 };
 
@@ -168,8 +171,8 @@ class World {
   // One-thread steps: contact force and moment sums per body, added in slot order by the
   // contact loop and consumed (and zeroed) by the body pass.
   std::vector<Vec3> acc_force_, acc_torque_;
-  // Bond-free kernel: per slot, the moments on i and on j (zero while apart), and the
-  // touching slots of the step (per owned range, from its first slot).
+  // The contact kernel's per-slot moments on i and on j (zero while a slot has nothing to
+  // add), and the slots of the step it computes (per owned range, from the range's first).
   std::vector<Vec3> slot_torque_;
   std::vector<std::uint32_t> slot_active_;
   double skin_ = 0.0;
@@ -204,21 +207,15 @@ class World {
   std::vector<WallHit> wall_hits_;
   std::vector<std::uint8_t> wall_touched_;
   // The owned multi-thread step of sphere scenes (world.cpp, owned_step): per thread a body
-  // range, its slot range, its crossing slots (j owned by a later thread) and the crossing
-  // slots that reach its bodies; rebuilt with the slots.
+  // range, its slot range and the crossing slots (j owned by this range, i by an earlier
+  // one) that reach its bodies; rebuilt with the slots.
   struct Owned {
     bool valid = false;
     int threads = 0;
     std::vector<std::size_t> body_begin, slot_begin;
-    struct Incoming {
-      std::uint32_t slot, cross;  // the slot and its index in cross_torque / 2
-    };
-    std::vector<std::vector<Incoming>> incoming;  // ascending by slot
-    std::vector<std::uint32_t> cross_offset;     // thread t's crossings start here
-    std::vector<std::uint32_t> cross_all;        // every thread's crossings, in order
-    std::vector<Vec3> cross_torque;              // per crossing: moment on i, on j
+    std::vector<std::vector<std::uint32_t>> incoming;  // ascending
     std::vector<long> bad_slot, bad_body, broken;
-    std::vector<std::size_t> n_active;  // bond-free: touching slots per range
+    std::vector<std::size_t> n_active;  // listed slots per range
     std::vector<double> max_d2;
   };
   Owned owned_;
