@@ -1,28 +1,19 @@
 // Time stepping of the World: rebuild when any body has moved half the skin, ball-ball forces
 // per slot (each computed once, by a vectorised kernel) added onto their two bodies in slot
 // order, a per-body pass that adds wall contacts, gravity and local damping and integrates
-// (central differences), then the walls. Several threads run the owned step (owned_step), whose every sum keeps the
-// one-thread order, so results do not depend on the thread count.
+// (central differences), then the walls. Several threads run the owned step (owned_step),
+// whose every sum keeps the one-thread order, so results do not depend on the thread count.
 #include "demcal/dem/world.hpp"
 
 #include <omp.h>
 
 #include <algorithm>
 #include <cmath>
-// GCC 12 reports its own AVX-512 intrinsics' placeholder operands as maybe-uninitialized
-// (a false positive inside the header): silenced for that header only.
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-#endif
-#include <experimental/simd>
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic pop
-#endif
 #include <limits>
 #include <numbers>
 #include <sstream>
 
+#include "demcal/dem/lanes.hpp"
 #include "demcal/dem/local_damping.hpp"
 #include "demcal/dem/shear_rotation.hpp"
 
@@ -127,7 +118,7 @@ void World::rebuild() {
   search_.find_pairs(bodies.pos, bodies.radius, skin_, pairs_, step_threads());
   if (!clumps.empty()) drop_clump_internal_pairs();
   contacts_.rebuild(pairs_);
-  // The bond-free kernel's moments are per slot and zero while apart; slots have moved.
+  // The contact kernel's per-slot moments belong to the old slots.
   slot_torque_.assign(2 * contacts_.size(), Vec3{});
   owned_.valid = false;
   acc_force_.assign(n, Vec3{});
@@ -449,82 +440,7 @@ template <bool Bonds>
   C.fn[c] = fn_lin;
 }
 
-// The vectorised kernel's lanes: the machine's native width (8 doubles with AVX-512, 2 with
-// SSE2). Lanes are independent, so the width changes speed only, never a value.
-using VD = std::experimental::native_simd<double>;
-constexpr std::size_t kLanes = VD::size();
-using VM = VD::mask_type;
-
-// Three lanes-wide components: a Vec3 per lane.
-struct V3 {
-  VD x, y, z;
-};
-[[gnu::always_inline]] inline V3 operator+(const V3& a, const V3& b) {
-  return {a.x + b.x, a.y + b.y, a.z + b.z};
-}
-[[gnu::always_inline]] inline V3 operator-(const V3& a, const V3& b) {
-  return {a.x - b.x, a.y - b.y, a.z - b.z};
-}
-[[gnu::always_inline]] inline V3 operator*(const V3& a, const VD& s) {
-  return {a.x * s, a.y * s, a.z * s};
-}
-[[gnu::always_inline]] inline VD dot(const V3& a, const V3& b) {
-  return a.x * b.x + a.y * b.y + a.z * b.z;
-}
-[[gnu::always_inline]] inline V3 cross(const V3& a, const V3& b) {
-  return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
-}
-// c ? a : b per lane.
-[[gnu::always_inline]] inline VD select(const VM& c, const VD& a, const VD& b) {
-  VD r = b;
-  std::experimental::where(c, r) = a;
-  return r;
-}
-[[gnu::always_inline]] inline V3 select(const VM& c, const V3& a, const V3& b) {
-  return {select(c, a.x, b.x), select(c, a.y, b.y), select(c, a.z, b.z)};
-}
-template <class F>
-[[gnu::always_inline]] inline VD lanes(F&& f) {
-  return VD([&](auto k) { return f(static_cast<std::size_t>(k)); });
-}
-// v[idx[k] * stride] per lane, for a lane index array. (AVX-512 hardware gathers here were
-// measured within noise of these element loads: 12.50 against 12.29 M ball-steps/s.)
-[[gnu::always_inline]] inline VD gather(const double* v, const std::uint32_t* idx,
-                                        std::size_t stride = 1) {
-  return lanes([&](std::size_t k) { return v[static_cast<std::size_t>(idx[k]) * stride]; });
-}
-[[gnu::always_inline]] inline V3 gather3(const Vec3* v, const std::uint32_t* idx) {
-  const double* p = &v[0].x;
-  return {gather(p, idx, 3), gather(p + 1, idx, 3), gather(p + 2, idx, 3)};
-}
-
-// rotate_into_plane_d lane by lane, every arm computed (the exact formula only where a
-// lane needs it).
-[[gnu::always_inline]] inline V3 rotate_lanes(const V3& v, const V3& d, const VD& inv_d2,
-                                              const VD& spin_d) {
-  const VD zero = 0.0, one = 1.0;
-  const VD mag2 = dot(v, v);
-  const VM has = mag2 != zero;
-  const VD inv_mag2 = one / select(has, mag2, one);
-  V3 t = v - d * (dot(v, d) * inv_d2);
-  t = t + cross(d, t) * (spin_d * inv_d2);
-  const VD t2 = dot(t, t);
-  const VD e = (mag2 - t2) * inv_mag2;
-  const VD series = 1.0 + e * (0.5 + e * (0.375 + e * 0.3125));
-  const VM small = std::experimental::abs(e) < 1e-4;
-  VD factor = series;
-  if (!std::experimental::all_of(small || !has)) {
-    const VM t_pos = t2 > zero;
-    const VD exact = select(t_pos, std::experimental::sqrt(mag2 / select(t_pos, t2, one)), zero);
-    factor = select(small, series, exact);
-  }
-  return select(has, t * factor, v);
-}
-
-template <class T>
-[[gnu::always_inline]] inline VD gather_from(const std::vector<T>& v, const std::uint32_t* idx) {
-  return lanes([&](std::size_t k) { return static_cast<double>(v[idx[k]]); });
-}
+using namespace lanewise;
 
 // The contact kernel, kLanes slots at a time: slot_force's formulas written branch-free over
 // lanes (every arm computed and the lane's result selected), so the compiler vectorises
@@ -559,7 +475,8 @@ template <bool Bonds>
   const VD rsum = ri + rj;
   // A pair apart (or exactly touching) and not bonded gives zero everywhere.
   const VM touch = dist2 < rsum * rsum;
-  const VD d2 = select(touch || bonded, dist2, one);  // keeps the spare lanes finite
+  // A listed slot touches or is bonded; the select keeps the arithmetic finite if not.
+  const VD d2 = select(touch || bonded, dist2, one);
   const VD inv_d2 = one / d2;
   const VD dist = std::experimental::sqrt(d2);
   const V3 n = d * (one / dist);
@@ -677,12 +594,16 @@ template <bool Bonds>
 // The contact pass over slots [c0, c1): first the slots with something to compute (the
 // pair touches, dist < ri + rj, or is bonded) are listed in act (ascending; the count is
 // returned), and any other slot whose outputs are not zero yet (it touched last step, fn
-// != 0, or its bond broke, broke != 0) gets them zeroed; then the listed slots go through
-// slot_chunk. Only the listed slots have anything to add to their bodies.
+// != 0, or its bond broke, broke != 0) gets them zeroed, its shear history with them; then
+// the listed slots go through slot_chunk. Only the listed slots have anything to add to
+// their bodies. (A bonded slot leaves the list only by breaking, which zeroes its force in
+// that step; fn carries over rebuilds, so a slot that touched before one is still seen.)
+// listed[s] records whether slot s was listed (the owned step adds only listed crossing
+// slots, so nothing depends on what an unlisted slot's moments hold).
 template <bool Bonds>
 inline std::size_t contact_slots(BallContacts& C, std::size_t c0, std::size_t c1,
-                                 const SlotCtx& x, Vec3* tq, std::uint32_t* act, long& bad,
-                                 long& broken) {
+                                 const SlotCtx& x, Vec3* tq, std::uint32_t* act,
+                                 std::uint8_t* listed, long& bad, long& broken) {
   std::size_t na = 0;
   for (std::size_t c = c0; c < c1; c += kLanes) {
     const std::size_t m = std::min(kLanes, c1 - c);
@@ -699,7 +620,8 @@ inline std::size_t contact_slots(BallContacts& C, std::size_t c0, std::size_t c1
       const std::size_t s = c + k;
       bool bonded = false, broke = false;
       if constexpr (Bonds) bonded = C.bonded[s] != 0, broke = C.broke[s] != 0;
-      if (touch[k] || bonded) {
+      listed[s] = touch[k] || bonded;
+      if (listed[s]) {
         act[na++] = static_cast<std::uint32_t>(s);
       } else if (C.fn[s] != 0.0 || broke) {
         C.shear[s] = Vec3{};
@@ -924,8 +846,8 @@ void World::throw_body_bad(long bad) {
   throw DemError(DemError::Kind::Overlap, s.str());
 }
 
-// One thread: every slot in order, scattered (no parallel region: even a one-thread team
-// costs).
+// One thread: the contact kernel over every slot, then the computed slots' forces and
+// moments added in slot order (no parallel region: even a one-thread team costs).
 template <bool Bonds>
 void World::ball_ball_forces() {
   const std::size_t nc = contacts_.size();
@@ -939,9 +861,10 @@ void World::ball_ball_forces() {
     // The vectorised pass, then the additions in slot order (each body's summation order).
     slot_torque_.resize(2 * nc);
     slot_active_.resize(nc);
+    slot_listed_.resize(nc);
     Vec3* tq = slot_torque_.data();
-    const std::size_t na =
-        contact_slots<Bonds>(C, 0, nc, x, tq, slot_active_.data(), bad, broken);
+    const std::size_t na = contact_slots<Bonds>(C, 0, nc, x, tq, slot_active_.data(),
+                                                slot_listed_.data(), bad, broken);
     if (bad == std::numeric_limits<long>::max()) {
       for (std::size_t a = 0; a < na; ++a) {
         const std::uint32_t c = slot_active_[a];
@@ -1026,6 +949,7 @@ void World::owned_step() {
   Vec3* acc_t = acc_torque_.data();
   slot_torque_.resize(2 * C.size());
   slot_active_.resize(C.size());
+  slot_listed_.resize(C.size());
   owned_.n_active.assign(static_cast<std::size_t>(nt), 0);
   // The team may be smaller than nt (a nested region, e.g. inside a parallel loop over tests,
   // gets one thread): each thread then takes ranges tid, tid + team, ...
@@ -1041,17 +965,18 @@ void World::owned_step() {
       std::uint32_t* act = slot_active_.data();
       for (std::size_t t = tid; t < T; t += team) {
         long bad = none, broken = 0;
-        owned_.n_active[t] = contact_slots<Bonds>(C, owned_.slot_begin[t],
-                                                  owned_.slot_begin[t + 1], sx, tq,
-                                                  act + owned_.slot_begin[t], bad, broken);
+        owned_.n_active[t] = contact_slots<Bonds>(
+            C, owned_.slot_begin[t], owned_.slot_begin[t + 1], sx, tq,
+            act + owned_.slot_begin[t], slot_listed_.data(), bad, broken);
         owned_.bad_slot[t] = bad;
         owned_.broken[t] = broken;
       }
 #pragma omp barrier
       for (std::size_t t = tid; t < T; t += team) {
-        // Unlisted crossing slots add zeros, which leave the sums unchanged (a sum starts at
-        // +0 and so is never -0).
+        // Only listed crossing slots: the others have nothing to add (and adding their
+        // zeros would leave the sums unchanged anyway, a sum starting at +0).
         for (const std::uint32_t slot : owned_.incoming[t]) {
+          if (slot_listed_[slot] == 0) continue;
           const std::uint32_t j = C.j[slot];
           acc_f[j] += C.force[slot] * 1.0;
           acc_t[j] += tq[2 * static_cast<std::size_t>(slot) + 1];
@@ -1145,7 +1070,7 @@ void World::owned_step() {
 }
 
 // The owned partition for the current slots: body ranges balanced by bodies plus slots,
-// the crossing slots of each range, and the crossing slots that reach each range.
+// and the crossing slots that reach each range.
 void World::build_owned(int nt) {
   const std::size_t n = bodies.size();
   const BallContacts& C = contacts_;

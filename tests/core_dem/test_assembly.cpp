@@ -195,6 +195,21 @@ TEST(Assembly, VectorisedKernelMatchesTheScalarKernelBitwise) {
         << what << ", " << threads << " threads";
     EXPECT_EQ(a.planes[5].normal_force, b.planes[5].normal_force) << what;
     EXPECT_EQ(a.bonds_broken(), b.bonds_broken()) << what;
+    // The slots' state and outputs too (history, forces, bonds).
+    const BallContacts &ca = a.contacts(), &cb = b.contacts();
+    ASSERT_EQ(ca.size(), cb.size()) << what;
+    const std::size_t m = ca.size();
+    EXPECT_EQ(std::memcmp(ca.shear.data(), cb.shear.data(), sizeof(Vec3) * m), 0) << what;
+    EXPECT_EQ(std::memcmp(ca.force.data(), cb.force.data(), sizeof(Vec3) * m), 0) << what;
+    EXPECT_EQ(std::memcmp(ca.fn.data(), cb.fn.data(), sizeof(double) * m), 0) << what;
+    ASSERT_EQ(ca.has_bonds(), cb.has_bonds()) << what;
+    if (ca.has_bonds()) {
+      EXPECT_EQ(ca.bonded, cb.bonded) << what;
+      EXPECT_EQ(std::memcmp(ca.bond_fn.data(), cb.bond_fn.data(), sizeof(double) * m), 0);
+      EXPECT_EQ(std::memcmp(ca.bond_fs.data(), cb.bond_fs.data(), sizeof(Vec3) * m), 0);
+      EXPECT_EQ(std::memcmp(ca.bond_mt.data(), cb.bond_mt.data(), sizeof(double) * m), 0);
+      EXPECT_EQ(std::memcmp(ca.bond_mb.data(), cb.bond_mb.data(), sizeof(Vec3) * m), 0);
+    }
   };
   for (int threads : {1, 2}) {
     const auto [free, bonded] = run(false, threads);

@@ -172,5 +172,42 @@ TEST(LinearContact, SlidingSphereStartsRolling) {
   EXPECT_NEAR(w.bodies.vel[0].x / (5.0 * u0 / 7.0), 1.0, 0.01);
 }
 
+
+// History is reset when a contact opens (PFC deletes the contact): after an oblique impact the
+// pair's shear force must be zero in the first step it is apart, even when that step starts
+// with a neighbour rebuild (here every step does). Before the rebuild carried fn over, such
+// a pair kept its last shear, and a later contact of the two started from it. Both kernels.
+TEST(LinearContact, ShearHistoryIsClearedWhenAPairSeparatesInARebuildStep) {
+  for (bool reference : {false, true}) {
+    World w;
+    w.settings.local_damping = 0.0;
+    w.settings.fixed_dt = 2e-6;
+    w.settings.reference_kernel = reference;
+    w.ball_law = law_with(0.5, 0.0);
+    w.bodies.add_sphere({-R - 1e-5, 0, 0}, R, RHO, {0.5, 0.2, 0});
+    w.bodies.add_sphere({R + 1e-5, 0, 0}, R, RHO, {-0.5, -0.2, 0});
+    bool touched = false, checked = false;
+    double shear_in_contact = 0.0;
+    for (long s = 0; s < 200000 && !checked; ++s) {
+      // Whether the step's force pass sees the pair touching: the positions it starts from.
+      const bool in = norm(w.bodies.pos[1] - w.bodies.pos[0]) < 2 * R;
+      w.invalidate();  // a rebuild at the start of every step
+      w.step();
+      const BallContacts& c = w.contacts();
+      ASSERT_EQ(c.size(), 1u);
+      if (in) {
+        touched = true;
+        shear_in_contact = std::max(shear_in_contact, norm(c.shear[0]));
+      } else if (touched) {
+        EXPECT_EQ(norm2(c.shear[0]), 0.0) << (reference ? "reference" : "vector") << " kernel";
+        EXPECT_EQ(c.fn[0], 0.0);
+        checked = true;
+      }
+    }
+    EXPECT_TRUE(checked);
+    EXPECT_GT(shear_in_contact, 0.0);  // the impact did load the shear spring
+  }
+}
+
 }  // namespace
 }  // namespace demcal::dem

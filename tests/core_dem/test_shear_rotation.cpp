@@ -6,6 +6,10 @@
 #include <cmath>
 #include <random>
 
+#include <cstring>
+#include <vector>
+
+#include "demcal/dem/lanes.hpp"
 #include "demcal/dem/shear_rotation.hpp"
 
 namespace demcal::dem {
@@ -63,6 +67,46 @@ TEST(ShearRotation, ZeroStaysZeroAndAVectorAlongTheNormalVanishes) {
   EXPECT_EQ(norm2(rotate_into_plane_d(Vec3{}, d, 1.0 / norm2(d), 1e-9)), 0.0);
   // A stored vector along the new normal has no in-plane part to keep.
   EXPECT_EQ(norm2(rotate_into_plane_d(Vec3{0.0, 0.0, 5.0}, d, 1.0 / norm2(d), 0.0)), 0.0);
+}
+
+
+// The contact kernel's lane form of the rotation (lanewise::rotate_lanes) against the scalar
+// rotate_into_plane_d, bit for bit, on the cases above (both branches), a zero vector and a
+// vector along the normal (t = 0). This file is compiled with -ffp-contract=off, as world.cpp.
+TEST(ShearRotation, LaneFormMatchesTheScalarBitwise) {
+  using namespace lanewise;
+  std::mt19937_64 rng(11);
+  std::vector<Case> cases;
+  for (double tilt : {1e-9, 1e-4, 1e-2, 0.5})
+    for (double twist : {0.0, 1e-3})
+      for (int k = 0; k < 500; ++k) cases.push_back(make_case(rng, tilt, twist));
+  cases.push_back({Vec3{}, Vec3{0, 0, 3e-3}, 1e-9});
+  cases.push_back({Vec3{0, 0, -5.0}, Vec3{0, 0, 3e-3}, 0.0});
+  cases.push_back({Vec3{-0.0, 0.0, 5.0}, Vec3{0, 0, -3e-3}, 2e-9});
+  int exact_branch = 0;
+  for (std::size_t c0 = 0; c0 < cases.size(); c0 += kLanes) {
+    auto lane = [&](std::size_t k) { return cases[std::min(c0 + k, cases.size() - 1)]; };
+    const V3 v{lanewise::lanes([&](std::size_t k) { return lane(k).v.x; }),
+               lanewise::lanes([&](std::size_t k) { return lane(k).v.y; }),
+               lanewise::lanes([&](std::size_t k) { return lane(k).v.z; })};
+    const V3 d{lanewise::lanes([&](std::size_t k) { return lane(k).d.x; }),
+               lanewise::lanes([&](std::size_t k) { return lane(k).d.y; }),
+               lanewise::lanes([&](std::size_t k) { return lane(k).d.z; })};
+    const VD inv_d2 = lanewise::lanes([&](std::size_t k) { return 1.0 / norm2(lane(k).d); });
+    const VD spin_d = lanewise::lanes([&](std::size_t k) { return lane(k).spin_d; });
+    const V3 r = rotate_lanes(v, d, inv_d2, spin_d);
+    for (std::size_t k = 0; k < kLanes && c0 + k < cases.size(); ++k) {
+      const Case& c = cases[c0 + k];
+      const Vec3 want = rotate_into_plane_d(c.v, c.d, 1.0 / norm2(c.d), c.spin_d);
+      const Vec3 got{r.x[k], r.y[k], r.z[k]};
+      EXPECT_EQ(std::memcmp(&want, &got, sizeof(Vec3)), 0)
+          << "case " << c0 + k << ": " << got.x << " " << got.y << " " << got.z << " against "
+          << want.x << " " << want.y << " " << want.z;
+      const Vec3 t = c.v - c.d * (dot(c.v, c.d) / norm2(c.d));
+      if (norm2(c.v) > 0 && std::abs(norm2(c.v) - norm2(t)) >= 1e-4 * norm2(c.v)) ++exact_branch;
+    }
+  }
+  EXPECT_GT(exact_branch, 500);  // the exact formula's arm is exercised, not only the series
 }
 
 }  // namespace

@@ -24,14 +24,16 @@ struct BallContacts {
   std::vector<Vec3> force;  // total force on j (on i: minus this)
   // Dashpot coefficients per slot, 2 beta sqrt(m_eff k) (N s/m), set by World at rebuild.
   std::vector<double> damp_n, damp_s;
-  std::vector<double> fn;           // linear normal force (0 when not touching)
+  // Linear normal force (0 when not touching); unlike the other outputs it is carried
+  // through rebuilds, as it marks the slots that touched last step.
+  std::vector<double> fn;
   std::vector<std::uint8_t> broke;  // set in the step a bond broke
 
   bool has_bonds() const { return !bonded.empty(); }
   std::size_t size() const { return i.size(); }
 
   // Replaces the slots by `pairs` (sorted keys) plus every still-bonded old pair, carrying
-  // history over for pairs present before.
+  // history (and fn) over for pairs present before.
   void rebuild(const std::vector<std::uint64_t>& pairs);
 
   void enable_bonds();

@@ -41,7 +41,10 @@ struct Springs {
 
 // Ball-ball: A = pi r^2, r = min(Ri, Rj), L = Ri + Rj (DESIGN.md §4). inv_len = 1 / L, which
 // the contact kernel shares with the pair's bond (one division per pair instead of four).
-inline Springs ball_ball_springs(const LinearLaw& law, double ri, double rj, double inv_len) {
+// The kernel's helpers here are always inlined, so inside the contact kernel they are compiled
+// under world.cpp's -ffp-contract=off (a copy made in another file could fuse a product).
+[[gnu::always_inline]] inline Springs ball_ball_springs(const LinearLaw& law, double ri,
+                                                        double rj, double inv_len) {
   if (law.direct_stiffness) return {law.kn_direct, law.ks_direct};
   const double r = std::min(ri, rj);
   const double kn = std::numbers::pi * r * r * law.effective_modulus * inv_len;
@@ -72,8 +75,8 @@ struct BondGeometry {
   double ks = 0.0;
 };
 
-inline BondGeometry bond_geometry(const ParallelBondLaw& law, double ri, double rj,
-                                  double inv_len) {
+[[gnu::always_inline]] inline BondGeometry bond_geometry(const ParallelBondLaw& law, double ri,
+                                                         double rj, double inv_len) {
   BondGeometry g;
   g.radius = law.radius_multiplier * std::min(ri, rj);
   g.area = std::numbers::pi * g.radius * g.radius;
@@ -97,13 +100,15 @@ inline BondGeometry bond_geometry(const ParallelBondLaw& law, double ri, double 
 //   tau = |Fs| / A + beta |Mt| Rb / J >= cohesion - (Fn / A) tan(phi_b),
 // with Fn the tension. Both are tested without a square root: a |v| >= R is R <= 0 or
 // a^2 |v|^2 >= R^2 (a >= 0), the same decision but where rounding ties it.
-inline bool bond_fails(const ParallelBondLaw& law, double tan_fa, const BondGeometry& g,
-                       double fn, double fs2, double mt, double mb2) {
+[[gnu::always_inline]] inline bool bond_fails(const ParallelBondLaw& law, double tan_fa,
+                                              const BondGeometry& g, double fn, double fs2,
+                                              double mt, double mb2) {
   const double sigma_n = fn * g.inv_area;
   const double r_t = law.tensile_strength - sigma_n;  // what the bending may add
   const double a_t = law.moment_factor * g.radius_by_i;
   if (r_t <= 0.0 || a_t * a_t * mb2 >= r_t * r_t) return true;
-  const double r_s = law.cohesion - sigma_n * tan_fa - law.moment_factor * std::abs(mt) * g.radius_by_j;
+  const double r_s =
+      law.cohesion - sigma_n * tan_fa - law.moment_factor * std::abs(mt) * g.radius_by_j;
   return r_s <= 0.0 || g.inv_area * g.inv_area * fs2 >= r_s * r_s;
 }
 

@@ -31,7 +31,8 @@ inline Vec3 rotate_into_plane(const Vec3& v, const Vec3& n, double twist_angle) 
 // squared twist per step, and may be negative; about 1e-10 in a triaxial test), and larger
 // |e| takes the exact formula. Measured (session 5): the
 // sqrt-then-divide and divide-then-sqrt chains it replaces were ~20 % of the contact loop.
-inline Vec3 rotate_into_plane_d(const Vec3& v, const Vec3& d, double inv_d2, double spin_d) {
+[[gnu::always_inline]] inline Vec3 rotate_into_plane_d(const Vec3& v, const Vec3& d,
+                                                       double inv_d2, double spin_d) {
   const double mag2 = norm2(v);
   if (mag2 == 0.0) return v;
   const double inv_mag2 = 1.0 / mag2;

@@ -56,7 +56,7 @@ struct WorldSettings {
 // overlap / (ri + rj) reaches that of an equal pair at 2.5x the overlap relative to rmin
 // (the `standard` level's 8 mm / 33 mm pairs reach 0.5 rmin at 1.6 MPa in a sound run).
 // The cap keeps the small ball's centre outside the large one at the default 0.5.
-inline double overlap_limit(double fraction, double ri, double rj) {
+[[gnu::always_inline]] inline double overlap_limit(double fraction, double ri, double rj) {
   const double rmin = ri < rj ? ri : rj;
   const double mean = 0.5 * (ri + rj);
   return fraction * (mean < 2.0 * rmin ? mean : 2.0 * rmin);
@@ -171,10 +171,11 @@ class World {
   // One-thread steps: contact force and moment sums per body, added in slot order by the
   // contact loop and consumed (and zeroed) by the body pass.
   std::vector<Vec3> acc_force_, acc_torque_;
-  // The contact kernel's per-slot moments on i and on j (zero while a slot has nothing to
-  // add), and the slots of the step it computes (per owned range, from the range's first).
+  // The contact kernel's per-slot moments on i and on j, the slots of the step it computes
+  // (per owned range, from the range's first slot) and a byte per slot: computed this step.
   std::vector<Vec3> slot_torque_;
   std::vector<std::uint32_t> slot_active_;
+  std::vector<std::uint8_t> slot_listed_;
   double skin_ = 0.0;
   double dt_ = 0.0;
   double time_ = 0.0;
