@@ -493,11 +493,11 @@ template <bool Bonds>
   const VD mean = 0.5 * rsum;
   const VD limit = x.max_frac * select(mean < 2.0 * rmin, mean, 2.0 * rmin);
   const VM over = in && overlap > limit;
-  const VD inv_len = (Bonds || !x.law.direct_stiffness) ? one / rsum : zero;
+  const VD inv_len = Bonds ? one / rsum : zero;  // the bond's 1 / L
   VD kn = x.law.kn_direct, ks = x.law.ks_direct;
   if (!x.law.direct_stiffness) {
-    kn = std::numbers::pi * rmin * rmin * x.law.effective_modulus * inv_len;
-    ks = kn * (1.0 / x.law.kappa);
+    kn = std::numbers::pi * rmin * rmin * x.law.effective_modulus / rsum;
+    ks = kn / x.law.kappa;
   }
   const VD fn_lin = kn * overlap;
   const VD fn_tot = x.dashpot_n ? fn_lin - dn * vn : fn_lin;

@@ -54,6 +54,11 @@ TEST(Assembly, FrictionlessUndampedConservesEnergy) {
   // over the run, not the last: the trajectory is chaotic; measured 0.0118 J).
   EXPECT_GT(e0.kinetic, 0.02 * total0);
   EXPECT_GT(kinetic_max, 0.5 * e0.kinetic);
+  // Known weakness (session 6, measured, not yet understood): this bound holds for this
+  // packing (seed 21: 0.19 % release, 0.08 % sanitizer build) but not for most others. Over
+  // packing seeds 1-8 (release) the worst drift was 0.03-2.9 %, and 2.9 % with the step
+  // frozen too; the large drifts come with 2-5x more rebuilds. A rounding-level change of the
+  // springs (kn * (1/L) for kn / L) moved the sanitizer build's run here to 5.6 %.
   EXPECT_LT(worst, 5e-3);
 }
 

@@ -3,10 +3,10 @@
 # SI units. Regenerate with DEMCAL_REGENERATE_GOLDEN=1 (see the test file header).
 build: "gcc 12.2.0, NDEBUG, FMA, AVX2, AVX512F, glibc 2.36, AMD EPYC"
 balls: 567
-bonds_installed: 1945
-steps: 11865
+bonds_installed: 1960
+steps: 11814
 loops: 2
-q_f: 3015293.1325280992          # Pa
-eps_v_end: -0.11641583308422793
-sigma_3_final: 799607.9341989978  # Pa, last shearing sample
-G_mean: 697564307.06544375       # Pa, mean over the loops
+q_f: 2923076.0137101193          # Pa
+eps_v_end: -0.10837563762986019
+sigma_3_final: 800239.03845682251  # Pa, last shearing sample
+G_mean: 766504728.6873039       # Pa, mean over the loops

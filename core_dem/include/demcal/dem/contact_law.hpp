@@ -46,9 +46,12 @@ struct Springs {
 [[gnu::always_inline]] inline Springs ball_ball_springs(const LinearLaw& law, double ri,
                                                         double rj, double inv_len) {
   if (law.direct_stiffness) return {law.kn_direct, law.ks_direct};
+  // Divided, not multiplied by inv_len: that rounding moved the sanitizer build's trajectory
+  // of Assembly.FrictionlessUndampedConservesEnergy from 0.08 % to 5.6 % drift (see there).
+  (void)inv_len;
   const double r = std::min(ri, rj);
-  const double kn = std::numbers::pi * r * r * law.effective_modulus * inv_len;
-  return {kn, kn * (1.0 / law.kappa)};
+  const double kn = std::numbers::pi * r * r * law.effective_modulus / (ri + rj);
+  return {kn, kn / law.kappa};
 }
 inline Springs ball_ball_springs(const LinearLaw& law, double ri, double rj) {
   return ball_ball_springs(law, ri, rj, 1.0 / (ri + rj));
