@@ -368,7 +368,7 @@ template <bool Bonds>
   const double dist = std::sqrt(dist2);
   const Vec3 n = d * (1.0 / dist);
   const double gap = dist - rsum;
-  const double inv_len = 1.0 / rsum;  // 1 / L for the springs and the bond
+  const double inv_len = 1.0 / rsum;  // 1 / L for the bond
   const double ai = ri + 0.5 * gap, aj = rj + 0.5 * gap;  // arms to the contact point
   const Vec3 vc = x.vel[j] - x.vel[i] - cross(x.omg[j], n) * aj - cross(x.omg[i], n) * ai;
   const double vn = dot(vc, n);
@@ -380,7 +380,7 @@ template <bool Bonds>
   if (gap < 0.0) {
     const double overlap = -gap;
     if (overlap > overlap_limit(x.max_frac, ri, rj)) bad = std::min(bad, static_cast<long>(c));
-    const Springs s = ball_ball_springs(x.law, ri, rj, inv_len);
+    const Springs s = ball_ball_springs(x.law, ri, rj);
     fn_lin = s.kn * overlap;
     double fn_tot = fn_lin;
     if (x.dashpot_n) fn_tot -= C.damp_n[c] * vn;

@@ -39,22 +39,17 @@ struct Springs {
   double ks = 0.0;
 };
 
-// Ball-ball: A = pi r^2, r = min(Ri, Rj), L = Ri + Rj (DESIGN.md §4). inv_len = 1 / L, which
-// the contact kernel shares with the pair's bond (one division per pair instead of four).
-// The kernel's helpers here are always inlined, so inside the contact kernel they are compiled
-// under world.cpp's -ffp-contract=off (a copy made in another file could fuse a product).
+// Ball-ball: A = pi r^2, r = min(Ri, Rj), L = Ri + Rj (DESIGN.md §4).
+// Always inlined, so inside the contact kernel it is compiled under world.cpp's
+// -ffp-contract=off (a copy made in another file could fuse a product). kn is divided by L,
+// not multiplied by 1 / L: that rounding moved the sanitizer build's trajectory of
+// Assembly.FrictionlessUndampedConservesEnergy from 0.08 % to 5.6 % drift (see there).
 [[gnu::always_inline]] inline Springs ball_ball_springs(const LinearLaw& law, double ri,
-                                                        double rj, double inv_len) {
+                                                        double rj) {
   if (law.direct_stiffness) return {law.kn_direct, law.ks_direct};
-  // Divided, not multiplied by inv_len: that rounding moved the sanitizer build's trajectory
-  // of Assembly.FrictionlessUndampedConservesEnergy from 0.08 % to 5.6 % drift (see there).
-  (void)inv_len;
   const double r = std::min(ri, rj);
   const double kn = std::numbers::pi * r * r * law.effective_modulus / (ri + rj);
   return {kn, kn / law.kappa};
-}
-inline Springs ball_ball_springs(const LinearLaw& law, double ri, double rj) {
-  return ball_ball_springs(law, ri, rj, 1.0 / (ri + rj));
 }
 
 // Ball-facet: r = R, L = R, so kn = pi R E*.
