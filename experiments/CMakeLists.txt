@@ -9,6 +9,7 @@ add_library(demcal_experiments
   src/sensitivity/study.cpp
   src/scene.cpp
   src/specimen.cpp
+  src/specimen_file.cpp
   src/triaxial.cpp
   src/triaxial_jobs.cpp
   src/triaxial_output.cpp

@@ -5,6 +5,9 @@
 //                               DIR/<test>_snapshots.h5 + .xdmf for ParaView)
 //            [--no-report]     (with --out, DIR/report/index.html + report.md with the plots
 //                               are written at the end unless this is given; see `report`)
+//            [--save-specimen FILE.h5]  (keep the generated specimen, written before the tests)
+//            [--specimen FILE.h5]       (reuse one instead of generating; its specimen key must
+//                                        be the scene's: same grading, fidelity, porosity, seed...)
 // Exit codes (docs/exit_codes.md): 0 ok, 1 a test failed (unstable run), 2 bad input, 3 an
 // output cannot be written (checked before the run, so no run is lost to it).
 #include <omp.h>
@@ -20,6 +23,7 @@
 #include <vector>
 
 #include "demcal/exp/specimen.hpp"
+#include "demcal/exp/specimen_file.hpp"
 #include "demcal/exp/triaxial_output.hpp"
 #include "demcal/io/atomic_file.hpp"
 #include "demcal/io/config_node.hpp"
@@ -35,14 +39,15 @@ int usage(const std::string& why) {
       << "triaxial: " << why << "\n"
       << "usage: triaxial --scene FILE [--confining P]... [--fidelity "
          "ci|fast|standard|high|full] [--seed N] [--set PATH=VALUE]... [--out DIR] [--cycles] "
-         "[--stop-after-peak] [--snapshots N] [--emit-target FILE.yaml] [--no-report] [--quiet]\n";
+         "[--stop-after-peak] [--snapshots N] [--emit-target FILE.yaml] [--no-report] [--quiet] "
+         "[--save-specimen FILE.h5 | --specimen FILE.h5]\n";
   return io::kExitBadInput;
 }
 }  // namespace
 
 int main(int argc, char** argv) {
   std::cout << io::version_line("triaxial") << std::endl;
-  std::string scene_file, out_dir, fidelity, emit_target;
+  std::string scene_file, out_dir, fidelity, emit_target, save_specimen, specimen_file;
   std::map<std::string, std::string> sets;  // --set PATH=VALUE scene overrides
   std::vector<double> pressures;
   long seed = -1;
@@ -71,6 +76,10 @@ int main(int argc, char** argv) {
         sets[kv.substr(0, eq)] = kv.substr(eq + 1);
       } else if (a == "--emit-target")
         emit_target = value("--emit-target");
+      else if (a == "--save-specimen")
+        save_specimen = value("--save-specimen");
+      else if (a == "--specimen")
+        specimen_file = value("--specimen");
       else if (a == "--snapshots") {
         const std::string v = value("--snapshots");
         std::size_t used = 0;
@@ -104,6 +113,9 @@ int main(int argc, char** argv) {
     }
   }
   if (scene_file.empty()) return usage("--scene is required");
+  if (!save_specimen.empty() && !specimen_file.empty())
+    return usage("--save-specimen and --specimen exclude each other (a read specimen is "
+                 "already on disk)");
   if (snapshot_every > 0 && out_dir.empty())
     std::cerr << "triaxial: warning: --snapshots without --out: snapshots are not written\n";
   exp::Scene scene;
@@ -120,8 +132,9 @@ int main(int argc, char** argv) {
   // The output places are checked before hours of DEM, not after.
   try {
     if (!out_dir.empty()) io::ensure_directory(out_dir);
-    if (!emit_target.empty()) {
-      const std::filesystem::path parent = std::filesystem::path(emit_target).parent_path();
+    for (const std::string& f : {emit_target, save_specimen}) {
+      if (f.empty()) continue;
+      const std::filesystem::path parent = std::filesystem::path(f).parent_path();
       io::ensure_directory(parent.empty() ? "." : parent.string());
     }
   } catch (const std::exception& e) {
@@ -132,7 +145,16 @@ int main(int argc, char** argv) {
   std::printf("scene %s, fidelity %s, seed %ld, %zu test(s)\n", scene.name.c_str(),
               scene.specimen.fidelity.name.c_str(), scene.numerics.seed, pressures.size());
   std::shared_ptr<const exp::Specimen> spec;
-  try {
+  if (!specimen_file.empty()) {
+    try {
+      spec = exp::read_specimen_file(specimen_file, exp::specimen_key(scene));
+    } catch (const std::exception& e) {
+      std::cerr << "triaxial: --specimen: " << e.what() << "\n";
+      return io::kExitBadInput;
+    }
+    std::printf("specimen read from %s (its generation took %.1f s)\n", specimen_file.c_str(),
+                spec->wall_seconds);
+  } else try {
     exp::GenerationProgress show;
     if (!quiet && isatty(2)) {
       const auto t0 = std::chrono::steady_clock::now();
@@ -150,6 +172,15 @@ int main(int argc, char** argv) {
   } catch (const std::exception& e) {
     std::cerr << "triaxial: specimen generation failed: " << e.what() << "\n";
     return io::kExitRunFailed;
+  }
+  if (!save_specimen.empty()) {
+    try {
+      exp::write_specimen_file(save_specimen, *spec, exp::specimen_key(scene));
+      std::printf("wrote specimen %s\n", save_specimen.c_str());
+    } catch (const std::exception& e) {
+      std::cerr << "triaxial: cannot write the specimen: " << e.what() << "\n";
+      return io::kExitIoError;
+    }
   }
   for (const std::string& w : spec->warnings) std::cerr << "warning: " << w << "\n";
   std::printf("specimen: %zu balls, porosity %.4f, d50 %.1f mm, %ld generation steps, %.1f s\n",

@@ -6,9 +6,12 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <numbers>
 
 #include "demcal/dem/world.hpp"
+#include "demcal/exp/specimen_file.hpp"
+#include "demcal/io/hdf5_file.hpp"
 #include "test_triaxial_helpers.hpp"
 
 namespace demcal::exp {
@@ -138,6 +141,83 @@ TEST(TriaxialSpecimen, FullScaleGradingGivesThePapersBallCount) {
     std::printf("%-9s %10.4f %10zu %10.0f\n", name.c_str(), n, d.size(), expected);
     EXPECT_NEAR(static_cast<double>(d.size()), expected, 0.05 * expected + 5) << name;
   }
+}
+
+
+void expect_same_specimen(const Specimen& a, const Specimen& b) {
+  ASSERT_EQ(a.pos.size(), b.pos.size());
+  ASSERT_EQ(a.radius.size(), b.radius.size());
+  EXPECT_EQ(std::memcmp(a.pos.data(), b.pos.data(), a.pos.size() * sizeof(dem::Vec3)), 0);
+  EXPECT_EQ(std::memcmp(a.radius.data(), b.radius.data(), a.radius.size() * sizeof(double)), 0);
+  ASSERT_EQ(a.clumps.size(), b.clumps.size());
+  for (std::size_t c = 0; c < a.clumps.size(); ++c) {
+    const SpecimenClump &x = a.clumps[c], &y = b.clumps[c];
+    EXPECT_EQ(x.first_body, y.first_body);
+    EXPECT_EQ(x.members, y.members);
+    EXPECT_EQ(std::memcmp(&x.centroid, &y.centroid, sizeof(dem::Vec3)), 0);
+    EXPECT_EQ(std::memcmp(&x.orient, &y.orient, sizeof(dem::Quat)), 0);
+    EXPECT_EQ(x.volume, y.volume);
+  }
+  EXPECT_EQ(a.gravel_aspect_ratio, b.gravel_aspect_ratio);
+  EXPECT_EQ(a.cylinder_radius, b.cylinder_radius);
+  EXPECT_EQ(a.height, b.height);
+  EXPECT_EQ(a.porosity, b.porosity);
+  EXPECT_EQ(a.mean_overlap_ratio, b.mean_overlap_ratio);
+  EXPECT_EQ(a.d50, b.d50);
+  EXPECT_EQ(a.steps, b.steps);
+  EXPECT_EQ(a.wall_seconds, b.wall_seconds);
+  EXPECT_EQ(a.warnings, b.warnings);
+}
+
+// Reference: the generated specimen itself. A specimen written and read back is bit for bit
+// the same (spheres, and clumps at L/S 1.5), a test run from it gives the same summary as from
+// the generated one, and a file is refused for a scene with another specimen key, or when it
+// is not a specimen file.
+TEST(TriaxialSpecimen, FileRoundTripIsBitwiseAndTheKeyIsChecked) {
+  const std::string dir = ::testing::TempDir();
+  for (const char* ar : {"1.0", "1.5"}) {
+    SCOPED_TRACE(std::string("gravel_aspect_ratio ") + ar);
+    const Scene scene = testing::group_b({{"specimen.gravel_aspect_ratio", ar},
+                                          {"protocol.max_axial_strain", "0.01"}});
+    const auto spec = testing::cached_specimen(scene);
+    if (std::string(ar) == "1.5") {
+      ASSERT_FALSE(spec->clumps.empty());
+    }
+    const std::string path = dir + "/demcal_specimen_" + ar + ".h5";
+    write_specimen_file(path, *spec, specimen_key(scene));
+    const auto back = read_specimen_file(path, specimen_key(scene));
+    expect_same_specimen(*spec, *back);
+    const TriaxialResult r1 = run_triaxial(scene, {.sigma_3 = 0.8e6}, spec);
+    const TriaxialResult r2 = run_triaxial(scene, {.sigma_3 = 0.8e6}, back);
+    ASSERT_TRUE(r1.ok) << r1.failure;
+    ASSERT_TRUE(r2.ok) << r2.failure;
+    EXPECT_EQ(r1.summary.q_f, r2.summary.q_f);
+    EXPECT_EQ(r1.summary.steps, r2.summary.steps);
+    EXPECT_EQ(r1.series.sigma_1, r2.series.sigma_1);
+    EXPECT_EQ(r1.series.eps_v, r2.series.eps_v);
+
+    const Scene other = testing::group_b({{"specimen.gravel_aspect_ratio", ar},
+                                          {"numerics.seed", "7"}});
+    try {
+      read_specimen_file(path, specimen_key(other));
+      ADD_FAILURE() << "a specimen of another seed was accepted";
+    } catch (const std::runtime_error& e) {
+      const std::string m = e.what();
+      EXPECT_NE(m.find(specimen_key(scene)), std::string::npos) << m;
+      EXPECT_NE(m.find(specimen_key(other)), std::string::npos) << m;
+    }
+    std::remove(path.c_str());
+  }
+  // An HDF5 file that is not a specimen (a results-like file with no format attribute).
+  const std::string not_spec = dir + "/demcal_not_a_specimen.h5";
+  {
+    io::H5Writer h(not_spec);
+    h.write_series("", "x", {1.0, 2.0});
+    h.commit();
+  }
+  EXPECT_THROW(read_specimen_file(not_spec, "k"), std::runtime_error);
+  std::remove(not_spec.c_str());
+  EXPECT_THROW(read_specimen_file(dir + "/demcal_no_such_specimen.h5", "k"), std::runtime_error);
 }
 
 }  // namespace
