@@ -413,11 +413,7 @@ template <bool Bonds>
       double bmt = C.bond_mt[c] - g.ks * g.polar * dtheta_t;
       Vec3 bmb = rotate_into_plane_d(C.bond_mb[c], d, inv_d2, spin_d) - dtheta_b * (g.kn * g.inertia);
       if (bond_fails(blaw, x.tan_fa, g, bfn, norm2(bfs), bmt, norm2(bmb))) {
-        C.bonded[c] = 0;
-        C.bond_fn[c] = 0.0;
-        C.bond_fs[c] = Vec3{};
-        C.bond_mt[c] = 0.0;
-        C.bond_mb[c] = Vec3{};
+        C.clear_bond(c);
         C.broke[c] = 1;
         ++broken;
       } else {
@@ -576,11 +572,7 @@ template <bool Bonds>
         C.bond_mt[c] = bmt[k];
         C.bond_mb[c] = {bmb.x[k], bmb.y[k], bmb.z[k]};
       } else if (broke[k]) {
-        C.bonded[c] = 0;
-        C.bond_fn[c] = 0.0;
-        C.bond_fs[c] = Vec3{};
-        C.bond_mt[c] = 0.0;
-        C.bond_mb[c] = Vec3{};
+        C.clear_bond(c);
         ++broken;
       }
     }
@@ -1177,11 +1169,8 @@ long World::install_bonds(double bond_gap) {
     const std::uint32_t i = contacts_.i[c], j = contacts_.j[c];
     const double gap = norm(bodies.pos[j] - bodies.pos[i]) - bodies.radius[i] - bodies.radius[j];
     if (gap <= bond_gap) {
+      contacts_.clear_bond(c);
       contacts_.bonded[c] = 1;
-      contacts_.bond_fn[c] = 0.0;
-      contacts_.bond_fs[c] = Vec3{};
-      contacts_.bond_mt[c] = 0.0;
-      contacts_.bond_mb[c] = Vec3{};
       ++added;
     }
   }

@@ -37,6 +37,16 @@ struct BallContacts {
   void rebuild(const std::vector<std::uint64_t>& pairs);
 
   void enable_bonds();
+
+  // Slot c's bond state back to "no bond": a break, or a slot about to receive a new bond
+  // (bonded = 1 after this) in install_bonds.
+  void clear_bond(std::size_t c) {
+    bonded[c] = 0;
+    bond_fn[c] = 0.0;
+    bond_fs[c] = Vec3{};
+    bond_mt[c] = 0.0;
+    bond_mb[c] = Vec3{};
+  }
 };
 
 }  // namespace demcal::dem
