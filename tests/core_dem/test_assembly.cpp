@@ -54,11 +54,15 @@ TEST(Assembly, FrictionlessUndampedConservesEnergy) {
   // over the run, not the last: the trajectory is chaotic; measured 0.0118 J).
   EXPECT_GT(e0.kinetic, 0.02 * total0);
   EXPECT_GT(kinetic_max, 0.5 * e0.kinetic);
-  // Known weakness (session 6, measured, not yet understood): this bound holds for this
-  // packing (seed 21: 0.19 % release, 0.08 % sanitizer build) but not for most others. Over
-  // packing seeds 1-8 (release) the worst drift was 0.03-2.9 %, and 2.9 % with the step
-  // frozen too; the large drifts come with 2-5x more rebuilds. A rounding-level change of the
-  // springs (kn * (1/L) for kn / L) moved the sanitizer build's run here to 5.6 %.
+  // This bound holds for this packing (seed 21: 0.19 % release, 0.08 % sanitizer build) but
+  // not for every one: over packing seeds 1-8 (release) the worst drift was 0.03-2.9 %, and a
+  // rounding-level change of the springs (kn * (1/L) for kn / L) moved the sanitizer build's
+  // run here to 5.6 %. Diagnosed (session 7, probe stepping one step at a time, frozen step):
+  // it is the leapfrog's truncation error at contact onsets, not lost contacts. Packing seed 2
+  // drifts 0.98 % over the same simulated time at this step, 0.044 % at half of it and 0.020 %
+  // at a quarter; a brute-force check of every touching pair before each of its 1e5 steps
+  // found none missing from the contact list. The large drifts come with 2-5x more rebuilds
+  // because both follow the fastest balls (rebuild steps carried 0.61 % of seed 2's 0.98 %).
   EXPECT_LT(worst, 5e-3);
 }
 
