@@ -14,6 +14,11 @@ add_executable(ensemble_bench ensemble_bench.cpp)
 target_link_libraries(ensemble_bench PRIVATE demcal_experiments demcal_warnings)
 target_compile_definitions(ensemble_bench PRIVATE DEMCAL_BENCH_CONFIG_DIR="${CMAKE_SOURCE_DIR}/configs")
 
+# specimen_bench: the step on a specimen kept by `triaxial --save-specimen` (the full level's
+# 197k balls), with the cell's walls, laws and bonds.
+add_executable(specimen_bench specimen_bench.cpp)
+target_link_libraries(specimen_bench PRIVATE demcal_experiments demcal_warnings)
+
 # The root enables testing after this directory is added; enable it here so the smoke test
 # is registered (ctest -L bench). It checks only that a --quick run exits 0.
 if(DEMCAL_BUILD_TESTS)

@@ -19,12 +19,8 @@
 
 namespace demcal::exp {
 
-namespace {
-
-constexpr double kPi = std::numbers::pi;
-
 // Walls: plane 0 bottom platen (normal +z), plane 1 top platen (normal -z), the cylinder.
-dem::World build_world(const Scene& scene, const Specimen& spec) {
+dem::World build_triaxial_world(const Scene& scene, const Specimen& spec) {
   dem::World w;
   w.settings.local_damping = scene.numerics.local_damping;
   w.settings.dt_safety = scene.numerics.timestep_safety;
@@ -38,6 +34,10 @@ dem::World build_world(const Scene& scene, const Specimen& spec) {
   add_specimen_bodies(w, spec, scene.materials.density);
   return w;
 }
+
+namespace {
+
+constexpr double kPi = std::numbers::pi;
 
 double platen_gap(const dem::World& w) {
   return w.planes[1].point.z - w.planes[0].point.z;
@@ -84,7 +84,7 @@ TriaxialResult run_triaxial(const Scene& scene, const TriaxialRequest& req,
   try {
     if (!specimen) specimen = generate_specimen(scene);
     const Specimen& spec = *specimen;
-    dem::World w = build_world(scene, spec);
+    dem::World w = build_triaxial_world(scene, spec);
     res.summary.balls = static_cast<long>(spec.pos.size());
     res.summary.porosity = spec.porosity;
     const double sigma_3 = req.sigma_3;

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "demcal/dem/world.hpp"
 #include "demcal/exp/scene.hpp"
 #include "demcal/exp/triaxial_series.hpp"
 
@@ -85,6 +86,10 @@ std::shared_ptr<const Specimen> generate_specimen(const Scene& scene,
                                                   const GenerationProgress& progress = {});
 // The key under which a specimen can be reused (grading, fidelity, porosity, mu_gen, seed...).
 std::string specimen_key(const Scene& scene);
+
+// The cell as run_triaxial builds it before its first step: the scene's numerics and
+// ball-ball law, the platens and cylinder with the ball-facet law, the specimen's bodies.
+dem::World build_triaxial_world(const Scene& scene, const Specimen& spec);
 
 TriaxialResult run_triaxial(const Scene& scene, const TriaxialRequest& request,
                             std::shared_ptr<const Specimen> specimen = nullptr);
