@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "demcal/exp/scene.hpp"
+#include "demcal/exp/specimen.hpp"
 #include "demcal/exp/specimen_file.hpp"
 #include "demcal/exp/triaxial.hpp"
 #include "demcal/io/exit_code.hpp"
@@ -43,7 +44,7 @@ std::uint64_t state_hash(const dem::Bodies& B) {
 int usage(const std::string& why) {
   std::cerr << "specimen_bench: " << why << "\n"
             << "usage: specimen_bench --scene FILE --specimen FILE.h5 [--fidelity LEVEL] "
-               "[--set PATH=VALUE]... [--threads 1,2] [--warmup 250] [--steps 300]\n";
+               "[--set PATH=VALUE]... [--threads 1,2] [--warmup 250] [--steps 300] [--resort]\n";
   return io::kExitBadInput;
 }
 
@@ -54,6 +55,7 @@ int main(int argc, char** argv) {
   std::map<std::string, std::string> sets;
   std::vector<int> threads{1, 2};
   long warmup = 250, steps = 300;
+  bool resort = false;  // --resort: exp::morton_sort_specimen on the read specimen
   try {
     for (int k = 1; k < argc; ++k) {
       const std::string a = argv[k];
@@ -81,6 +83,7 @@ int main(int argc, char** argv) {
         for (std::string t; std::getline(ss, t, ',');) threads.push_back(static_cast<int>(positive(t)));
       } else if (a == "--warmup") warmup = positive(value());
       else if (a == "--steps") steps = positive(value());
+      else if (a == "--resort") resort = true;
       else return usage("unknown argument " + a);
     }
   } catch (const std::exception& e) {
@@ -96,6 +99,11 @@ int main(int argc, char** argv) {
   } catch (const std::exception& e) {
     std::cerr << "specimen_bench: " << e.what() << "\n";
     return io::kExitBadInput;
+  }
+  if (resort) {  // what generate_specimen now does, for a file written before it did
+    auto sorted = std::make_shared<exp::Specimen>(*spec);
+    exp::morton_sort_specimen(*sorted);
+    spec = sorted;
   }
   std::printf("scene %s, fidelity %s, %zu balls, %ld warm-up + %ld timed steps\n",
               scene.name.c_str(), scene.specimen.fidelity.name.c_str(), spec->pos.size(), warmup,

@@ -147,7 +147,12 @@ int main(int argc, char** argv) {
   std::shared_ptr<const exp::Specimen> spec;
   if (!specimen_file.empty()) {
     try {
-      spec = exp::read_specimen_file(specimen_file, exp::specimen_key(scene));
+      // A file written before generation sorted its result gets the same order here (a
+      // no-op for a newer file: the sort is idempotent).
+      auto read = std::make_shared<exp::Specimen>(
+          *exp::read_specimen_file(specimen_file, exp::specimen_key(scene)));
+      exp::morton_sort_specimen(*read);
+      spec = read;
     } catch (const std::exception& e) {
       std::cerr << "triaxial: --specimen: " << e.what() << "\n";
       return io::kExitBadInput;

@@ -373,7 +373,21 @@ std::shared_ptr<const Specimen> generate_specimen(const Scene& scene,
       << 100 * spec->mean_overlap_ratio << " % of the radius) at fidelity " << level.name;
     spec->warnings.push_back(m.str());
   }
+  morton_sort_specimen(*spec);
   return spec;
+}
+
+void morton_sort_specimen(Specimen& spec) {
+  if (!spec.clumps.empty() || spec.pos.size() <= kMortonSortAbove) return;
+  const std::vector<std::size_t> order = dem::morton_order(spec.pos);
+  std::vector<dem::Vec3> pos(order.size());
+  std::vector<double> radius(order.size());
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    pos[k] = spec.pos[order[k]];
+    radius[k] = spec.radius[order[k]];
+  }
+  spec.pos.swap(pos);
+  spec.radius.swap(radius);
 }
 
 }  // namespace demcal::exp

@@ -54,6 +54,15 @@ void add_specimen_bodies(dem::World& w, const Specimen& spec, double density);
 
 void add_triaxial_walls(dem::World& w, double radius, double height, const dem::LinearLaw& law);
 
+// The bodies in Morton order of their positions, for sphere specimens that step on several
+// threads (above WorldSettings::kSerialBelow balls; clump specimens and smaller ones are left
+// as they are). The placement is Morton-sorted too, but the balls move while they grow and
+// settle; sorted again at the end, the full level's test step ran 1.3x faster on one thread
+// and 1.6x on two (specimen_bench --resort, best of 3 alternated runs: 70.4 -> 53.3 and
+// 47.1 -> 29.5 ms per step at 197k balls). Idempotent: sorting a sorted specimen keeps it.
+// generate_specimen applies it; read_specimen_file callers may (a file written before it).
+void morton_sort_specimen(Specimen& spec);
+
 // Expected ball count of the same (no sampling), for tables and tests.
 double expected_ball_count(const Grading& grading, const Fidelity& level, double porosity);
 
