@@ -4,11 +4,15 @@
 // scale (Weng et al. 2013, DESIGN.md §5).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <random>
+#include <tuple>
 #include <numbers>
 
+#include "demcal/dem/neighbor_search.hpp"
 #include "demcal/dem/world.hpp"
 #include "demcal/exp/specimen_file.hpp"
 #include "demcal/io/hdf5_file.hpp"
@@ -218,6 +222,52 @@ TEST(TriaxialSpecimen, FileRoundTripIsBitwiseAndTheKeyIsChecked) {
   EXPECT_THROW(read_specimen_file(not_spec, "k"), std::runtime_error);
   std::remove(not_spec.c_str());
   EXPECT_THROW(read_specimen_file(dir + "/demcal_no_such_specimen.h5", "k"), std::runtime_error);
+}
+
+// Reference: the specimen before sorting. morton_sort_specimen is a permutation of the
+// (position, radius) pairs into Morton order, sorting twice gives the first sort's order
+// bit for bit (so a file sorted by a generation is left as it is when read), and specimens
+// at or below WorldSettings::kSerialBelow balls or with clumps are not touched.
+TEST(TriaxialSpecimen, MortonSortIsAnIdempotentPermutationAboveTheSerialSize) {
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(-0.1, 0.1);
+  Specimen big;
+  const std::size_t n = dem::WorldSettings::kSerialBelow + 500;
+  for (std::size_t b = 0; b < n; ++b) {
+    big.pos.push_back({u(rng), u(rng), u(rng) + 0.2});
+    big.radius.push_back(0.004 + 0.01 * std::abs(u(rng)));
+  }
+  Specimen sorted = big;
+  morton_sort_specimen(sorted);
+  ASSERT_EQ(sorted.pos.size(), n);
+  auto pairs = [](const Specimen& s) {
+    std::vector<std::tuple<double, double, double, double>> v;
+    for (std::size_t b = 0; b < s.pos.size(); ++b)
+      v.emplace_back(s.pos[b].x, s.pos[b].y, s.pos[b].z, s.radius[b]);
+    std::sort(v.begin(), v.end());
+    return v;
+  };
+  EXPECT_EQ(pairs(sorted), pairs(big));  // the same balls, each with its own radius
+  EXPECT_NE(std::memcmp(sorted.pos.data(), big.pos.data(), n * sizeof(dem::Vec3)), 0);
+  // In Morton order: the engine's own ordering of the sorted positions is the identity.
+  const std::vector<std::size_t> order = dem::morton_order(sorted.pos);
+  for (std::size_t k = 0; k < n; ++k) ASSERT_EQ(order[k], k) << "at " << k;
+  Specimen twice = sorted;
+  morton_sort_specimen(twice);
+  EXPECT_EQ(std::memcmp(twice.pos.data(), sorted.pos.data(), n * sizeof(dem::Vec3)), 0);
+  EXPECT_EQ(twice.radius, sorted.radius);
+
+  Specimen small = big;
+  small.pos.resize(dem::WorldSettings::kSerialBelow);
+  small.radius.resize(dem::WorldSettings::kSerialBelow);
+  const Specimen small0 = small;
+  morton_sort_specimen(small);
+  EXPECT_EQ(std::memcmp(small.pos.data(), small0.pos.data(), small.pos.size() * sizeof(dem::Vec3)),
+            0);
+  Specimen with_clump = big;
+  with_clump.clumps.push_back({0, 2, {}, {}, 1e-6});
+  morton_sort_specimen(with_clump);
+  EXPECT_EQ(std::memcmp(with_clump.pos.data(), big.pos.data(), n * sizeof(dem::Vec3)), 0);
 }
 
 }  // namespace
