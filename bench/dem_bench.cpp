@@ -23,6 +23,7 @@
 #include "bench_scene.hpp"
 #include "demcal/io/atomic_file.hpp"
 #include "demcal/io/exit_code.hpp"
+#include "state_hash.hpp"
 #include "demcal/io/provenance.hpp"
 
 #ifndef DEMCAL_BENCH_DATA_DIR
@@ -254,20 +255,7 @@ struct Run {
   Memory mem;
 };
 
-// FNV-1a over the bits of positions, velocities and spins: equal hashes mean bitwise equal
-// states (to compare thread counts or engine variants).
-std::uint64_t state_hash(const dem::Bodies& B) {
-  std::uint64_t h = 1469598103934665603ULL;
-  auto mix = [&](const std::vector<dem::Vec3>& v) {
-    const auto* p = reinterpret_cast<const unsigned char*>(v.data());
-    for (std::size_t k = 0; k < v.size() * sizeof(dem::Vec3); ++k)
-      h = (h ^ p[k]) * 1099511628211ULL;
-  };
-  mix(B.pos);
-  mix(B.vel);
-  mix(B.omega);
-  return h;
-}
+using bench::state_hash;
 
 double process_cpu_s() {
   rusage u{};

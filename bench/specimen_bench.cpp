@@ -23,23 +23,13 @@
 #include "demcal/exp/specimen_file.hpp"
 #include "demcal/exp/triaxial.hpp"
 #include "demcal/io/exit_code.hpp"
+#include "state_hash.hpp"
 
 namespace {
 
 using namespace demcal;
 
-std::uint64_t state_hash(const dem::Bodies& B) {
-  std::uint64_t h = 1469598103934665603ULL;
-  auto mix = [&](const std::vector<dem::Vec3>& v) {
-    const auto* p = reinterpret_cast<const unsigned char*>(v.data());
-    for (std::size_t k = 0; k < v.size() * sizeof(dem::Vec3); ++k)
-      h = (h ^ p[k]) * 1099511628211ULL;
-  };
-  mix(B.pos);
-  mix(B.vel);
-  mix(B.omega);
-  return h;
-}
+using bench::state_hash;
 
 int usage(const std::string& why) {
   std::cerr << "specimen_bench: " << why << "\n"
