@@ -11,6 +11,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <random>
 #include <sstream>
 
 #include "demcal/dem/lanes.hpp"
@@ -736,25 +737,25 @@ template <bool Rotation, bool WithClumps, bool Hits>
   const std::uint8_t flag = B.flags[b];
   if constexpr (WithClumps) {
     if (flag & kClumpMember) {  // integrate_clumps moves it (gravity acts on the clump)
-      B.force[b] = f;
-      B.torque[b] = t;
+      store(B.force[b], f);
+      store(B.torque[b], t);
       return;
     }
   }
   if (x.gravity) f += x.g * B.mass[b];
-  B.force[b] = f;
-  B.torque[b] = t;
+  store(B.force[b], f);
+  store(B.torque[b], t);
   const double alpha = x.alpha;
   Vec3 vn = v;
   if (!(flag & kFixTranslation)) {
     vn = v + locally_damped(f, v, alpha) * (B.inv_mass[b] * dt);
-    B.vel[b] = vn;
+    store(B.vel[b], vn);
   }
   const Vec3 xn = pos + vn * dt;
-  B.pos[b] = xn;
+  store(B.pos[b], xn);
   if constexpr (Rotation) {
     if (!(flag & kFixRotation)) {
-      B.omega[b] = w + locally_damped(t, w, alpha) * (B.inv_inertia[b] * dt);
+      store(B.omega[b], w + locally_damped(t, w, alpha) * (B.inv_inertia[b] * dt));
     }
   }
   if (!is_finite(xn) || !is_finite(vn)) bad = std::min(bad, static_cast<long>(b));
@@ -914,17 +915,17 @@ void World::sum_wall_blocks() {
   }
 }
 
-// The owned multi-thread step (sphere scenes). Thread t owns the bodies [body_begin[t],
-// body_begin[t+1]) and the slots whose i it owns (a contiguous range: slots are sorted by i).
-// A slot whose j belongs to a later thread "crosses". Each body sums its contact terms in slot
-// order, as on one thread, so the result is bitwise that of one thread:
-//  1. each thread runs the contact kernel over its slots, storing forces and moments;
-//  2. (barrier) each thread adds the crossing slots that reach its bodies from earlier
-//     threads (their slots precede all of its own), then its own computed slots in order
-//     (a crossing one only on the i side);
-//  3. (barrier: an overlap stops the step before anything moves) it integrates its bodies,
-//     storing wall contacts per (body, wall);
-//  4. after the region the wall sums are formed in the fixed-block order of integrate().
+// The owned multi-thread step. Thread t owns the bodies [body_begin[t], body_begin[t+1])
+// and the slots whose i it owns (a contiguous range: slots are sorted by i). A slot whose j
+// belongs to a later thread "crosses". Each body sums its contact terms in slot order, as on
+// one thread, so the result is bitwise that of one thread:
+//  1. the contact kernel runs over equal slot chunks (independent of the ownership: a slot's
+//     result does not depend on who computes it), storing forces and moments;
+//  2. (one barrier; an overlap stops the step here, before anything moves) each thread adds
+//     the crossing slots that reach its bodies from earlier threads (their slots precede
+//     all of its own), then its own listed slots in order (a crossing one only on the i
+//     side), and integrates its bodies, storing wall contacts per (body, wall);
+//  3. after the region the wall sums are formed in the fixed-block order of integrate().
 template <bool Bonds, bool Rotation, bool WithClumps>
 void World::owned_step() {
   const int nt = owned_.threads;
@@ -950,21 +951,30 @@ void World::owned_step() {
     const std::size_t tid = static_cast<std::size_t>(omp_get_thread_num());
     const std::size_t team = static_cast<std::size_t>(omp_get_num_threads());
     const std::size_t T = static_cast<std::size_t>(nt);
-    // Every range's slots through the vectorised pass, then (after the barrier) each range
-    // adds its incoming crossing slots and its own listed slots in slot order.
-    {
-      Vec3* tq = slot_torque_.data();
-      std::uint32_t* act = slot_active_.data();
-      for (std::size_t t = tid; t < T; t += team) {
-        long bad = none, broken = 0;
-        owned_.n_active[t] = contact_slots<Bonds>(
-            C, owned_.slot_begin[t], owned_.slot_begin[t + 1], sx, tq,
-            act + owned_.slot_begin[t], slot_listed_.data(), bad, broken);
-        owned_.bad_slot[t] = bad;
-        owned_.broken[t] = broken;
-      }
+    Vec3* tq = slot_torque_.data();
+    std::uint32_t* act = slot_active_.data();
+    // 1. The contact pass over slot chunks of their own (not the body ranges): each phase
+    //    is balanced by its measured time (rebalance_owned).
+    for (std::size_t k = tid; k < T; k += team) {
+      const double t0 = omp_get_wtime();
+      long bad = none, broken = 0;
+      owned_.n_active[k] = contact_slots<Bonds>(C, owned_.chunk_begin[k], owned_.chunk_begin[k + 1],
+                                                sx, tq, act + owned_.chunk_begin[k],
+                                                slot_listed_.data(), bad, broken);
+      owned_.bad_slot[k] = bad;
+      owned_.broken[k] = broken;
+      owned_.chunk_time[k] += omp_get_wtime() - t0;
+    }
 #pragma omp barrier
+    // 2. Each range adds its incoming crossing slots, then its own listed slots in slot
+    //    order, and integrates its bodies. Every write is to the range's own bodies, so no
+    //    barrier is needed between the additions and the update; an overlap found in pass 1
+    //    stops the step before anything moves.
+    long any_bad = none;
+    for (long v : owned_.bad_slot) any_bad = std::min(any_bad, v);
+    if (any_bad == none) {
       for (std::size_t t = tid; t < T; t += team) {
+        const double t0 = omp_get_wtime();
         // Only listed crossing slots: the others have nothing to add (and adding their
         // zeros would leave the sums unchanged anyway, a sum starting at +0).
         for (const std::uint32_t slot : owned_.incoming[t]) {
@@ -974,28 +984,30 @@ void World::owned_step() {
           acc_t[j] += tq[2 * static_cast<std::size_t>(slot) + 1];
         }
         const std::uint32_t b_end = static_cast<std::uint32_t>(owned_.body_begin[t + 1]);
-        const std::uint32_t* own = act + owned_.slot_begin[t];
-        for (std::size_t a = 0; a < owned_.n_active[t]; ++a) {
-          const std::uint32_t c = own[a];
-          const std::uint32_t i = C.i[c], j = C.j[c];
-          acc_f[i] += C.force[c] * -1.0;
-          acc_t[i] += tq[2 * c];
-          if (j < b_end) {
-            acc_f[j] += C.force[c] * 1.0;
-            acc_t[j] += tq[2 * c + 1];
+        const std::size_t s0 = owned_.slot_begin[t], s1 = owned_.slot_begin[t + 1];
+        // The range's listed slots, from the chunks that hold them (each list ascending).
+        for (std::size_t k = 0; k < T; ++k) {
+          const std::size_t c0 = owned_.chunk_begin[k], c1 = owned_.chunk_begin[k + 1];
+          if (c1 <= s0 || c0 >= s1) continue;
+          const std::uint32_t* first = act + c0;
+          const std::uint32_t* last = first + owned_.n_active[k];
+          if (c0 < s0) first = std::lower_bound(first, last, static_cast<std::uint32_t>(s0));
+          if (c1 > s1) last = std::lower_bound(first, last, static_cast<std::uint32_t>(s1));
+          for (const std::uint32_t* p = first; p != last; ++p) {
+            const std::uint32_t c = *p;
+            const std::uint32_t i = C.i[c], j = C.j[c];
+            acc_f[i] += C.force[c] * -1.0;
+            acc_t[i] += tq[2 * c];
+            if (j < b_end) {
+              acc_f[j] += C.force[c] * 1.0;
+              acc_t[j] += tq[2 * c + 1];
+            }
           }
         }
-      }
-    }
-#pragma omp barrier
-    long any_bad = none;
-    for (long v : owned_.bad_slot) any_bad = std::min(any_bad, v);
-    if (any_bad == none) {
-      for (std::size_t t = tid; t < T; t += team) {
         double max_d2 = 0.0;
         long bad_b = none;
-        const std::size_t b_end = owned_.body_begin[t + 1];
-        for (std::size_t b = owned_.body_begin[t]; b < b_end; ++b) {
+        const std::size_t be = owned_.body_begin[t + 1];
+        for (std::size_t b = owned_.body_begin[t]; b < be; ++b) {
           if (bx.wall_near[b] != 0) {
             const std::uint32_t slot = wall_slot_[b];
             WallSink sink;
@@ -1008,9 +1020,11 @@ void World::owned_step() {
         }
         owned_.bad_body[t] = bad_b;
         owned_.max_d2[t] = max_d2;
+        owned_.range_time[t] += omp_get_wtime() - t0;
       }
     }
   }
+  if (++owned_.steps_timed >= Owned::kBalanceEvery) rebalance_owned();
   long bad = none, bad_b = none;
   double max_d2 = 0.0;
   for (int t = 0; t < nt; ++t) {
@@ -1061,30 +1075,43 @@ void World::owned_step() {
   if (cur_blk != std::numeric_limits<std::size_t>::max()) flush();
 }
 
-// The owned partition for the current slots: body ranges balanced by bodies plus slots,
-// and the crossing slots that reach each range.
+// The owned partition for the current slots: the body ranges and the contact chunks at the
+// fractions the timing has settled on (even at first), the slot range of each body range and
+// the crossing slots that reach it. How the work is split never changes a value: each slot's
+// result is its own, and each body adds its terms in slot order whoever owns it.
 void World::build_owned(int nt) {
+  const std::size_t T = static_cast<std::size_t>(nt);
+  if (owned_.threads != nt || owned_.body_frac.size() != T + 1) {
+    owned_.body_frac.assign(T + 1, 0.0);
+    owned_.chunk_frac.assign(T + 1, 0.0);
+    for (std::size_t t = 0; t <= T; ++t)
+      owned_.body_frac[t] = owned_.chunk_frac[t] = static_cast<double>(t) / static_cast<double>(T);
+  }
+  owned_.threads = nt;
+  owned_.chunk_time.assign(T, 0.0);
+  owned_.range_time.assign(T, 0.0);
+  owned_.steps_timed = 0;
+  partition_owned();
+}
+
+void World::partition_owned() {
   const std::size_t n = bodies.size();
   const BallContacts& C = contacts_;
   const std::size_t nc = C.size();
-  const std::size_t T = static_cast<std::size_t>(nt);
-  owned_.threads = nt;
+  const std::size_t T = static_cast<std::size_t>(owned_.threads);
+  auto cut = [](double frac, std::size_t len) {
+    return std::min(len, static_cast<std::size_t>(frac * static_cast<double>(len) + 0.5));
+  };
   owned_.body_begin.assign(T + 1, n);
   owned_.slot_begin.assign(T + 1, nc);
-  owned_.body_begin[0] = 0;
-  owned_.slot_begin[0] = 0;
-  // cost(b) = b + slots with i < b; range t starts at the first body whose cost reaches
-  // t / nt of the total.
-  const std::size_t total = n + nc;
-  std::size_t c = 0;
-  std::size_t t = 1;
-  for (std::size_t b = 0; b < n && t < T; ++b) {
-    while (c < nc && C.i[c] < b) ++c;
-    while (t < T && b + c >= (total * t) / T) {
-      owned_.body_begin[t] = b;
-      owned_.slot_begin[t] = c;
-      ++t;
-    }
+  owned_.chunk_begin.assign(T + 1, nc);
+  owned_.body_begin[0] = owned_.slot_begin[0] = owned_.chunk_begin[0] = 0;
+  for (std::size_t t = 1; t < T; ++t) {
+    owned_.body_begin[t] = std::max(owned_.body_begin[t - 1], cut(owned_.body_frac[t], n));
+    owned_.chunk_begin[t] = std::max(owned_.chunk_begin[t - 1], cut(owned_.chunk_frac[t], nc));
+    const std::uint32_t b0 = static_cast<std::uint32_t>(owned_.body_begin[t]);
+    owned_.slot_begin[t] = static_cast<std::size_t>(
+        std::lower_bound(C.i.begin(), C.i.end(), b0) - C.i.begin());
   }
   owned_.incoming.assign(T, {});
   std::vector<std::uint32_t> owner_of(n);
@@ -1097,6 +1124,60 @@ void World::build_owned(int nt) {
       if (o != r) owned_.incoming[o].push_back(static_cast<std::uint32_t>(s));
     }
   owned_.valid = true;
+}
+
+namespace {
+
+// New cut fractions for ranges [frac[t], frac[t+1]) that took time[t]: the work is taken as
+// spread evenly within each range, and each cut moves half-way to where equal times would
+// put it (half, so that noise in one window does not swing it). Returns false if the
+// ranges are within 3 % of each other already, or a time is not usable.
+bool balance_cuts(std::vector<double>& frac, const std::vector<double>& time) {
+  const std::size_t T = time.size();
+  double total = 0.0, worst = 0.0;
+  for (std::size_t t = 0; t < T; ++t) {
+    if (!(time[t] > 0.0) || !(frac[t + 1] > frac[t])) return false;
+    total += time[t];
+    worst = std::max(worst, time[t]);
+  }
+  if (worst * static_cast<double>(T) < 1.03 * total) return false;
+  std::vector<double> next(frac);
+  std::size_t r = 0;
+  double before = 0.0;  // time of the ranges before r
+  for (std::size_t t = 1; t < T; ++t) {
+    const double target = total * static_cast<double>(t) / static_cast<double>(T);
+    while (r + 1 < T && before + time[r] < target) before += time[r++];
+    const double at = frac[r] + (frac[r + 1] - frac[r]) * (target - before) / time[r];
+    next[t] = 0.5 * (frac[t] + at);
+  }
+  frac = next;
+  return true;
+}
+
+}  // namespace
+
+// Every Owned::kBalanceEvery steps: the body ranges and the contact chunks are moved toward
+// equal measured times per thread (a thread waiting at the barrier or at the region's end is
+// time lost; the cause may be the data or the core, e.g. a busy host's sibling thread).
+void World::rebalance_owned() {
+  bool a, b;
+  if (settings.partition_shuffle_seed != 0) {
+    // Cuts at random, sorted; a third of them on a range end (empty ranges).
+    std::mt19937_64 rng(settings.partition_shuffle_seed + static_cast<unsigned>(step_));
+    std::uniform_real_distribution<double> u(-0.5, 1.5);
+    for (std::vector<double>* f : {&owned_.chunk_frac, &owned_.body_frac}) {
+      for (std::size_t t = 1; t + 1 < f->size(); ++t) (*f)[t] = std::clamp(u(rng), 0.0, 1.0);
+      std::sort(f->begin() + 1, f->end() - 1);
+    }
+    a = b = true;
+  } else {
+    a = balance_cuts(owned_.chunk_frac, owned_.chunk_time);
+    b = balance_cuts(owned_.body_frac, owned_.range_time);
+  }
+  std::fill(owned_.chunk_time.begin(), owned_.chunk_time.end(), 0.0);
+  std::fill(owned_.range_time.begin(), owned_.range_time.end(), 0.0);
+  owned_.steps_timed = 0;
+  if (a || b) partition_owned();
 }
 
 void World::update_walls() {

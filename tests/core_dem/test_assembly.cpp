@@ -6,6 +6,7 @@
 
 #include <cstring>
 #include <random>
+#include <utility>
 #include <vector>
 
 #include "scene_helpers.hpp"
@@ -116,10 +117,14 @@ TEST(Assembly, NestedInAParallelLoopGivesTheOneThreadResult) {
   }
 }
 
+// Reference: the one-thread run. Several threads split the bodies and the contact pass by
+// measured time (every 64 steps); shuffle != 0 draws those splits at random instead (empty
+// ranges included), so the bits are shown not to depend on the split.
 TEST(Assembly, BitwiseIdenticalAtOneAndTwoThreads) {
-  auto run = [](int threads) {
+  auto run = [](int threads, unsigned shuffle = 0) {
     World w;
     w.settings.threads = threads;  // explicit: small scenes would run serial by default
+    w.settings.partition_shuffle_seed = shuffle;
     w.ball_law.effective_modulus = 1e8;
     w.ball_law.friction = 0.5;
     ParallelBondLaw b;
@@ -136,8 +141,10 @@ TEST(Assembly, BitwiseIdenticalAtOneAndTwoThreads) {
     return w;
   };
   const World a = run(1);
-  for (int threads : {2, 3}) {  // 3: uneven body ranges and two range boundaries
-    const World b = run(threads);
+  for (const auto& [threads, shuffle] : {std::pair{2, 0u}, {3, 0u}, {2, 7u}, {3, 11u}}) {
+    // 3: uneven body ranges and two range boundaries.
+    SCOPED_TRACE(::testing::Message() << "shuffle seed " << shuffle);
+    const World b = run(threads, shuffle);
     ASSERT_EQ(a.bodies.size(), b.bodies.size());
     EXPECT_EQ(
         std::memcmp(a.bodies.pos.data(), b.bodies.pos.data(), sizeof(Vec3) * a.bodies.size()), 0)

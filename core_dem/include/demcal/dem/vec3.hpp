@@ -33,20 +33,24 @@ struct Vec3 {
   constexpr double operator[](int k) const { return k == 0 ? x : (k == 1 ? y : z); }
 };
 
-constexpr Vec3 operator+(Vec3 a, const Vec3& b) {
-  return a += b;
+// The binary operators build their result from components (the same operations as the
+// compound ones, so the same bits): returning `a += b` made GCC 12 copy the vector through
+// the stack with two 8-byte stores and a 16-byte load, a store-forwarding stall that took
+// 30 % of the body update's samples (perf annotate, session 8).
+constexpr Vec3 operator+(const Vec3& a, const Vec3& b) {
+  return {a.x + b.x, a.y + b.y, a.z + b.z};
 }
-constexpr Vec3 operator-(Vec3 a, const Vec3& b) {
-  return a -= b;
+constexpr Vec3 operator-(const Vec3& a, const Vec3& b) {
+  return {a.x - b.x, a.y - b.y, a.z - b.z};
 }
 constexpr Vec3 operator-(const Vec3& a) {
   return {-a.x, -a.y, -a.z};
 }
-constexpr Vec3 operator*(Vec3 a, double s) {
-  return a *= s;
+constexpr Vec3 operator*(const Vec3& a, double s) {
+  return {a.x * s, a.y * s, a.z * s};
 }
-constexpr Vec3 operator*(double s, Vec3 a) {
-  return a *= s;
+constexpr Vec3 operator*(double s, const Vec3& a) {
+  return {a.x * s, a.y * s, a.z * s};
 }
 constexpr double dot(const Vec3& a, const Vec3& b) {
   return a.x * b.x + a.y * b.y + a.z * b.z;
@@ -59,6 +63,14 @@ constexpr double norm2(const Vec3& a) {
 }
 inline double norm(const Vec3& a) {
   return std::sqrt(dot(a, a));
+}
+// Component by component into an array element: in the body update, `arr[b] = v` was lowered
+// through a stack copy (two 8-byte stores read back as one 16-byte load, a store-forwarding
+// stall: 21 % of the update's samples in perf annotate, session 8).
+inline void store(Vec3& dst, const Vec3& v) {
+  dst.x = v.x;
+  dst.y = v.y;
+  dst.z = v.z;
 }
 inline bool is_finite(const Vec3& a) {
   return std::isfinite(a.x) && std::isfinite(a.y) && std::isfinite(a.z);

@@ -46,6 +46,11 @@ struct WorldSettings {
   // The scalar per-slot contact kernel on one thread instead of the vectorised one: the
   // reference the vectorised kernel is tested against (bit for bit). Slower; tests only.
   bool reference_kernel = false;
+  // Several threads split the bodies and the contact pass by measured time, which varies
+  // run to run; results must not depend on the split. Non-zero: every rebalance draws the
+  // cuts at random from this seed instead (empty ranges included), so a test can show that
+  // any split gives the same bits. Tests only.
+  unsigned partition_shuffle_seed = 0;
   GuardSettings guards;  // escape, servo and energy guards between steps (guards.hpp)
 };
 
@@ -211,16 +216,24 @@ class World {
   // range, its slot range and the crossing slots (j owned by this range, i by an earlier
   // one) that reach its bodies; rebuilt with the slots.
   struct Owned {
+    static constexpr int kBalanceEvery = 64;  // steps between rebalances
     bool valid = false;
     int threads = 0;
     std::vector<std::size_t> body_begin, slot_begin;
+    std::vector<std::size_t> chunk_begin;  // the contact pass's slot chunks
     std::vector<std::vector<std::uint32_t>> incoming;  // ascending
-    std::vector<long> bad_slot, bad_body, broken;
-    std::vector<std::size_t> n_active;  // listed slots per range
+    std::vector<long> bad_slot, bad_body, broken;  // bad_slot, broken: per chunk
+    std::vector<std::size_t> n_active;  // listed slots per chunk
     std::vector<double> max_d2;
+    // The cuts as fractions of the bodies and of the slots (kept over rebuilds), and the
+    // time each chunk and each range took since the last rebalance.
+    std::vector<double> body_frac, chunk_frac, chunk_time, range_time;
+    int steps_timed = 0;
   };
   Owned owned_;
   void build_owned(int nt);
+  void partition_owned();
+  void rebalance_owned();
   template <bool Bonds, bool Rotation, bool WithClumps>
   void owned_step();
   detail::SlotCtx slot_ctx();
