@@ -655,16 +655,11 @@ struct WallSink {
   std::uint8_t* touched = nullptr;
 };
 
-// One body: its contact sums (added into acc in slot order, consumed and zeroed here), wall
-// contacts, gravity, local damping, and the central-difference update.
-template <bool Rotation, bool WithClumps, bool Hits>
-[[gnu::always_inline]] inline void integrate_body(std::size_t b, const BodyCtx& x, WallSink sink,
-                                                  double& max_d2, long& bad) {
+// A body's wall contacts, added onto f and t (its contact sums so far) in wall order.
+template <bool Hits>
+[[gnu::always_inline]] inline void body_walls(std::size_t b, const BodyCtx& x, WallSink sink,
+                                              Vec3& f, Vec3& t, long& bad) {
   Bodies& B = *x.B;
-  const Vec3 f0 = x.acc_f[b], t0 = x.acc_t[b];
-  x.acc_f[b] = Vec3{};
-  x.acc_t[b] = Vec3{};
-  Vec3 f = f0, t = t0;
   const Vec3 pos = B.pos[b];
   const double r = B.radius[b];
   const Vec3 v = B.vel[b];
@@ -734,6 +729,23 @@ template <bool Rotation, bool WithClumps, bool Hits>
       sink.part[k].f -= fb;
     }
   }
+}
+
+// One body: its contact sums (added into acc in slot order, consumed and zeroed here), wall
+// contacts, gravity, local damping, and the central-difference update.
+template <bool Rotation, bool WithClumps, bool Hits>
+[[gnu::always_inline]] inline void integrate_body(std::size_t b, const BodyCtx& x, WallSink sink,
+                                                  double& max_d2, long& bad) {
+  Bodies& B = *x.B;
+  const Vec3 f0 = x.acc_f[b], t0 = x.acc_t[b];
+  x.acc_f[b] = Vec3{};
+  x.acc_t[b] = Vec3{};
+  Vec3 f = f0, t = t0;
+  const Vec3 pos = B.pos[b];
+  const Vec3 v = B.vel[b];
+  const Vec3 w = B.omega[b];
+  const double dt = x.dt;
+  if (Hits || x.wall_near[b] != 0) body_walls<Hits>(b, x, sink, f, t, bad);
   const std::uint8_t flag = B.flags[b];
   if constexpr (WithClumps) {
     if (flag & kClumpMember) {  // integrate_clumps moves it (gravity acts on the clump)
@@ -760,6 +772,105 @@ template <bool Rotation, bool WithClumps, bool Hits>
   }
   if (!is_finite(xn) || !is_finite(vn)) bad = std::min(bad, static_cast<long>(b));
   max_d2 = std::max(max_d2, norm2(xn - x.pos_at_rebuild[b]));
+}
+
+// kLanes-wide form of integrate_body for 8 consecutive bodies without flags (free, not clump
+// members). Their wall contacts are added onto their contact sums first, body by body as
+// integrate_body adds them; the rest is component by component, so the three components of
+// the 8 bodies are 24 consecutive doubles of each Vec3 array, and the per-body factors are
+// spread over their three components. The same operations in the same order as
+// integrate_body, so the same bits (dem_bench's state hashes and the golden summary are
+// unchanged; Assembly.VectorisedKernelMatchesTheScalarKernelBitwise runs both paths).
+constexpr std::size_t kPlainRun = 8;
+
+inline bool plain_run(const BodyCtx& x, std::size_t b) {
+  const Bodies& B = *x.B;
+  std::uint8_t any = 0;
+  for (std::size_t k = 0; k < kPlainRun; ++k) any |= B.flags[b + k];
+  return any == 0;
+}
+
+template <bool Rotation, class Walls>
+[[gnu::always_inline]] inline void integrate_plain_run(std::size_t b0, const BodyCtx& x,
+                                                       double& max_d2, long& bad, Walls&& walls) {
+  for (std::size_t k = 0; k < kPlainRun; ++k)
+    if (x.wall_near[b0 + k] != 0) {
+      Vec3 f = x.acc_f[b0 + k], t = x.acc_t[b0 + k];
+      walls(b0 + k, f, t);
+      store(x.acc_f[b0 + k], f);
+      store(x.acc_t[b0 + k], t);
+    }
+  constexpr std::size_t E = 3 * kPlainRun;
+  static_assert(E % kLanes == 0);
+  namespace stdx = std::experimental;
+  Bodies& B = *x.B;
+  double* P = &B.pos[b0].x;
+  double* V = &B.vel[b0].x;
+  double* W = &B.omega[b0].x;
+  double* AF = &x.acc_f[b0].x;
+  double* AT = &x.acc_t[b0].x;
+  double* F = &B.force[b0].x;
+  double* TQ = &B.torque[b0].x;
+  const double* P0 = &x.pos_at_rebuild[b0].x;
+  const double dt = x.dt, alpha = x.alpha;
+  double sm[E], si[E], gm[E], sq[E];
+  for (std::size_t e = 0; e < E; ++e) {
+    const std::size_t b = b0 + e / 3;
+    sm[e] = B.inv_mass[b] * dt;
+    si[e] = B.inv_inertia[b] * dt;
+    if (x.gravity) gm[e] = (e % 3 == 0 ? x.g.x : e % 3 == 1 ? x.g.y : x.g.z) * B.mass[b];
+  }
+  const VD zero = 0.0, one = 1.0;
+  auto damped = [&](const VD& f, const VD& v) {
+    if (!(alpha > 0.0)) return f;
+    const VD sg = select(v > zero, one, zero) - select(v < zero, one, zero);
+    return f - VD(alpha) * stdx::abs(f) * sg;
+  };
+  bool finite = true;
+  for (std::size_t q = 0; q < E; q += kLanes) {
+    VD f(AF + q, stdx::element_aligned), t(AT + q, stdx::element_aligned);
+    zero.copy_to(AF + q, stdx::element_aligned);
+    zero.copy_to(AT + q, stdx::element_aligned);
+    if (x.gravity) f = f + VD(gm + q, stdx::element_aligned);
+    f.copy_to(F + q, stdx::element_aligned);
+    t.copy_to(TQ + q, stdx::element_aligned);
+    const VD v(V + q, stdx::element_aligned);
+    const VD vn = v + damped(f, v) * VD(sm + q, stdx::element_aligned);
+    vn.copy_to(V + q, stdx::element_aligned);
+    const VD xn = VD(P + q, stdx::element_aligned) + vn * VD(dt);
+    xn.copy_to(P + q, stdx::element_aligned);
+    if constexpr (Rotation) {
+      const VD w(W + q, stdx::element_aligned);
+      (w + damped(t, w) * VD(si + q, stdx::element_aligned)).copy_to(W + q, stdx::element_aligned);
+    }
+    const VD dd = xn - VD(P0 + q, stdx::element_aligned);
+    (dd * dd).copy_to(sq + q, stdx::element_aligned);
+    finite = finite && stdx::all_of(stdx::isfinite(xn)) && stdx::all_of(stdx::isfinite(vn));
+  }
+  for (std::size_t k = 0; k < kPlainRun; ++k)
+    max_d2 = std::max(max_d2, sq[3 * k] + sq[3 * k + 1] + sq[3 * k + 2]);
+  if (!finite) {
+    for (std::size_t k = 0; k < kPlainRun; ++k)
+      if (!is_finite(B.pos[b0 + k]) || !is_finite(B.vel[b0 + k]))
+        bad = std::min(bad, static_cast<long>(b0 + k));
+  }
+}
+
+// Bodies [b, e): runs of kPlainRun without flags through the lane form, the others one by
+// one (one(b)); walls(b, f, t) adds a body's wall contacts onto f and t.
+template <bool Rotation, bool WithClumps, class One, class Walls>
+[[gnu::always_inline]] inline void integrate_range(std::size_t b, std::size_t e, const BodyCtx& x,
+                                                   double& max_d2, long& bad, One&& one,
+                                                   Walls&& walls) {
+  while (b < e) {
+    if (b + kPlainRun <= e && plain_run(x, b)) {
+      integrate_plain_run<Rotation>(b, x, max_d2, bad, walls);
+      b += kPlainRun;
+    } else {
+      one(b);
+      ++b;
+    }
+  }
 }
 
 }  // namespace detail
@@ -890,8 +1001,14 @@ void World::integrate() {
     WallPartial* part = wall_partials_.data() + blk * std::max<std::size_t>(nw, 1);
     for (std::size_t w = 0; w < nw; ++w) part[w] = WallPartial{};
     const std::size_t b_end = std::min(n, (blk + 1) * kBlock);
-    for (std::size_t b = blk * kBlock; b < b_end; ++b)
-      integrate_body<Rotation, WithClumps, false>(b, x, WallSink{part}, max_d2, bad);
+    detail::integrate_range<Rotation, WithClumps>(
+        blk * kBlock, b_end, x, max_d2, bad,
+        [&](std::size_t b) {
+          detail::integrate_body<Rotation, WithClumps, false>(b, x, WallSink{part}, max_d2, bad);
+        },
+        [&](std::size_t b, Vec3& f, Vec3& t) {
+          detail::body_walls<false>(b, x, WallSink{part}, f, t, bad);
+        });
   }
   if (bad != std::numeric_limits<long>::max()) throw_body_bad(bad);
   if constexpr (WithClumps) max_d2 = std::max(max_d2, integrate_clumps(Rotation));
@@ -972,6 +1089,13 @@ void World::owned_step() {
     //    stops the step before anything moves.
     long any_bad = none;
     for (long v : owned_.bad_slot) any_bad = std::min(any_bad, v);
+    auto hit_sink = [&](std::size_t b) {  // where a wall-near body's wall contacts are kept
+      const std::uint32_t slot = wall_slot_[b];
+      WallSink sink;
+      sink.hits = wall_hits_.data() + static_cast<std::size_t>(slot) * nw;
+      sink.touched = wall_touched_.data() + slot;
+      return sink;
+    };
     if (any_bad == none) {
       for (std::size_t t = tid; t < T; t += team) {
         const double t0 = omp_get_wtime();
@@ -1007,17 +1131,17 @@ void World::owned_step() {
         double max_d2 = 0.0;
         long bad_b = none;
         const std::size_t be = owned_.body_begin[t + 1];
-        for (std::size_t b = owned_.body_begin[t]; b < be; ++b) {
-          if (bx.wall_near[b] != 0) {
-            const std::uint32_t slot = wall_slot_[b];
-            WallSink sink;
-            sink.hits = wall_hits_.data() + static_cast<std::size_t>(slot) * nw;
-            sink.touched = wall_touched_.data() + slot;
-            integrate_body<Rotation, WithClumps, true>(b, bx, sink, max_d2, bad_b);
-          } else {
-            integrate_body<Rotation, WithClumps, false>(b, bx, WallSink{}, max_d2, bad_b);
-          }
-        }
+        detail::integrate_range<Rotation, WithClumps>(
+            owned_.body_begin[t], be, bx, max_d2, bad_b,
+            [&](std::size_t b) {
+              if (bx.wall_near[b] != 0)
+                integrate_body<Rotation, WithClumps, true>(b, bx, hit_sink(b), max_d2, bad_b);
+              else
+                integrate_body<Rotation, WithClumps, false>(b, bx, WallSink{}, max_d2, bad_b);
+            },
+            [&](std::size_t b, Vec3& f, Vec3& t) {
+              detail::body_walls<true>(b, bx, hit_sink(b), f, t, bad_b);
+            });
         owned_.bad_body[t] = bad_b;
         owned_.max_d2[t] = max_d2;
         owned_.range_time[t] += omp_get_wtime() - t0;
