@@ -62,7 +62,16 @@ double World::cylinder_height() const {
   return c.height;
 }
 
+void World::pack_bodies() {
+  const std::size_t n = bodies.size();
+  kin_pos_.resize(n);
+  kin_vel_.resize(n);
+  for (std::size_t b = 0; b < n; ++b) pack_body(b);
+}
+
 void World::step(long n) {
+  if (n <= 0) return;
+  pack_bodies();
   const bool bonds = contacts_.has_bonds() && bond_law.has_value();
   const bool rot = settings.rotation;
   // Clump scenes get their own instantiations, so a sphere scene's step has no clump code.
@@ -329,6 +338,8 @@ struct SlotCtx {
   const Vec3* vel;
   const Vec3* omg;
   const double* rad;
+  const double* kp;  // World::kin_pos_: x, y, z, r per body (4 doubles)
+  const double* kv;  // World::kin_vel_: v, 0, omega, 0 per body (8 doubles)
   double max_frac;
   Vec3* acc_f;
   Vec3* acc_t;
@@ -456,10 +467,16 @@ template <bool Bonds>
     ii[k] = C.i[cc[k]];
     jj[k] = C.j[cc[k]];
   }
-  const V3 d = gather3(x.pos, jj) - gather3(x.pos, ii);
-  const VD ri = gather(x.rad, ii), rj = gather(x.rad, jj);
-  const V3 vrel = gather3(x.vel, jj) - gather3(x.vel, ii);
-  const V3 oi = gather3(x.omg, ii), oj = gather3(x.omg, jj);
+  V3 pi, pj, vi, vj, oi, oj;
+  VD ri, rj, pad;
+  gather4(x.kp, ii, 4, pi.x, pi.y, pi.z, ri);
+  gather4(x.kp, jj, 4, pj.x, pj.y, pj.z, rj);
+  gather4(x.kv, ii, 8, vi.x, vi.y, vi.z, pad);
+  gather4(x.kv, jj, 8, vj.x, vj.y, vj.z, pad);
+  gather4(x.kv + 4, ii, 8, oi.x, oi.y, oi.z, pad);
+  gather4(x.kv + 4, jj, 8, oj.x, oj.y, oj.z, pad);
+  const V3 d = pj - pi;
+  const V3 vrel = vj - vi;
   const V3 v = gather3(C.shear.data(), cc);
   const VD zero = 0.0, one = 1.0;
   const VD dn = x.dashpot_n ? gather(C.damp_n.data(), cc) : zero;
@@ -606,8 +623,12 @@ inline std::size_t contact_slots(BallContacts& C, std::size_t c0, std::size_t c1
       ii[k] = C.i[s];
       jj[k] = C.j[s];
     }
-    const V3 d = gather3(x.pos, jj) - gather3(x.pos, ii);
-    const VD rsum = gather(x.rad, ii) + gather(x.rad, jj);
+    V3 pi, pj;
+    VD ri, rj;
+    gather4(x.kp, ii, 4, pi.x, pi.y, pi.z, ri);
+    gather4(x.kp, jj, 4, pj.x, pj.y, pj.z, rj);
+    const V3 d = pj - pi;
+    const VD rsum = ri + rj;
     const VM touch = dot(d, d) < rsum * rsum;
     for (std::size_t k = 0; k < m; ++k) {
       const std::size_t s = c + k;
@@ -642,6 +663,8 @@ struct BodyCtx {
   Vec3* wall_shear;
   const std::uint8_t* wall_near;
   const Vec3* pos_at_rebuild;
+  KinPos* kp;  // the contact kernel's packed copies, kept here
+  KinVel* kv;
   double dt, alpha, max_frac;
   Vec3 g;
   bool gravity;
@@ -765,11 +788,15 @@ template <bool Rotation, bool WithClumps, bool Hits>
   }
   const Vec3 xn = pos + vn * dt;
   store(B.pos[b], xn);
+  Vec3 wn = w;
   if constexpr (Rotation) {
     if (!(flag & kFixRotation)) {
-      store(B.omega[b], w + locally_damped(t, w, alpha) * (B.inv_inertia[b] * dt));
+      wn = w + locally_damped(t, w, alpha) * (B.inv_inertia[b] * dt);
+      store(B.omega[b], wn);
     }
   }
+  x.kp[b] = KinPos{{xn.x, xn.y, xn.z, B.radius[b]}};
+  x.kv[b] = KinVel{{vn.x, vn.y, vn.z, 0.0, wn.x, wn.y, wn.z, 0.0}};
   if (!is_finite(xn) || !is_finite(vn)) bad = std::min(bad, static_cast<long>(b));
   max_d2 = std::max(max_d2, norm2(xn - x.pos_at_rebuild[b]));
 }
@@ -847,8 +874,13 @@ template <bool Rotation, class Walls>
     (dd * dd).copy_to(sq + q, stdx::element_aligned);
     finite = finite && stdx::all_of(stdx::isfinite(xn)) && stdx::all_of(stdx::isfinite(vn));
   }
-  for (std::size_t k = 0; k < kPlainRun; ++k)
+  for (std::size_t k = 0; k < kPlainRun; ++k) {
     max_d2 = std::max(max_d2, sq[3 * k] + sq[3 * k + 1] + sq[3 * k + 2]);
+    const std::size_t b = b0 + k;
+    x.kp[b] = KinPos{{P[3 * k], P[3 * k + 1], P[3 * k + 2], B.radius[b]}};
+    x.kv[b] = KinVel{{V[3 * k], V[3 * k + 1], V[3 * k + 2], 0.0, W[3 * k], W[3 * k + 1],
+                             W[3 * k + 2], 0.0}};
+  }
   if (!finite) {
     for (std::size_t k = 0; k < kPlainRun; ++k)
       if (!is_finite(B.pos[b0 + k]) || !is_finite(B.vel[b0 + k]))
@@ -891,6 +923,8 @@ SlotCtx World::slot_ctx() {
   x.vel = bodies.vel.data();
   x.omg = bodies.omega.data();
   x.rad = bodies.radius.data();
+  x.kp = kin_pos_.data()->v;
+  x.kv = kin_vel_.data()->v;
   x.max_frac = settings.max_overlap_fraction;
   x.acc_f = acc_force_.data();
   x.acc_t = acc_torque_.data();
@@ -909,6 +943,8 @@ BodyCtx World::body_ctx() {
   x.wall_shear = wall_shear_.data();
   x.wall_near = wall_near_.data();
   x.pos_at_rebuild = pos_at_rebuild_.data();
+  x.kp = kin_pos_.data();
+  x.kv = kin_vel_.data();
   x.dt = dt_;
   x.alpha = settings.local_damping;
   x.max_frac = settings.max_overlap_fraction;

@@ -195,6 +195,7 @@ double World::integrate_clumps(bool rotation) {
     for (std::uint32_t e = C.member_start[k]; e < C.member_start[k + 1]; ++e) {
       const std::uint32_t b = C.member[e];
       max_d2 = std::max(max_d2, norm2(B.pos[b] - pos_at_rebuild_[b]));
+      pack_body(b);  // the contact kernel's copy: place_members moved it
     }
   }
   if (bad != std::numeric_limits<long>::max()) {

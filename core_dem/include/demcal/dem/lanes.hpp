@@ -22,6 +22,10 @@
 
 #include "demcal/dem/vec3.hpp"
 
+#if defined(__AVX512F__)
+#include <immintrin.h>
+#endif
+
 namespace demcal::dem::lanewise {
 
 // The lanes: the machine's native width (8 doubles with AVX-512, 4 with AVX2, 2 with SSE2).
@@ -96,6 +100,40 @@ template <class F>
   // The scalar form returns +0 for t = 0 (e is then 1, the exact arm); t * 0 could be -0.
   const VM t_zero = !small && t2 == zero;
   return select(has, select(t_zero, V3{zero, zero, zero}, t * factor), v);
+}
+
+
+// Four consecutive doubles per lane at base + stride * idx[k] (a packed record such as x, y,
+// z, r), transposed into four lane vectors. With AVX-512 (8 lanes) by eight 256-bit loads
+// and twelve shuffles instead of 32 element loads; otherwise element by element. Loads
+// only: the same values either way.
+[[gnu::always_inline]] inline void gather4(const double* base, const std::uint32_t* idx,
+                                           std::size_t stride, VD& a, VD& b, VD& c, VD& d) {
+#if defined(__AVX512F__)
+  if constexpr (kLanes == 8) {
+    auto row = [&](std::size_t k) {
+      return _mm256_loadu_pd(base + stride * static_cast<std::size_t>(idx[k]));
+    };
+    const __m512d z0 = _mm512_insertf64x4(_mm512_castpd256_pd512(row(0)), row(4), 1);
+    const __m512d z1 = _mm512_insertf64x4(_mm512_castpd256_pd512(row(1)), row(5), 1);
+    const __m512d z2 = _mm512_insertf64x4(_mm512_castpd256_pd512(row(2)), row(6), 1);
+    const __m512d z3 = _mm512_insertf64x4(_mm512_castpd256_pd512(row(3)), row(7), 1);
+    // t0 = x0 x1 z0 z1 | x4 x5 z4 z5, t1 = y0 y1 d0 d1 | ..., t2, t3 the same for 2, 3, 6, 7.
+    const __m512d t0 = _mm512_unpacklo_pd(z0, z1), t1 = _mm512_unpackhi_pd(z0, z1);
+    const __m512d t2 = _mm512_unpacklo_pd(z2, z3), t3 = _mm512_unpackhi_pd(z2, z3);
+    const __m512i lo = _mm512_set_epi64(13, 12, 5, 4, 9, 8, 1, 0);
+    const __m512i hi = _mm512_set_epi64(15, 14, 7, 6, 11, 10, 3, 2);
+    a = VD(_mm512_permutex2var_pd(t0, lo, t2));
+    b = VD(_mm512_permutex2var_pd(t1, lo, t3));
+    c = VD(_mm512_permutex2var_pd(t0, hi, t2));
+    d = VD(_mm512_permutex2var_pd(t1, hi, t3));
+    return;
+  }
+#endif
+  a = gather(base, idx, stride);
+  b = gather(base + 1, idx, stride);
+  c = gather(base + 2, idx, stride);
+  d = gather(base + 3, idx, stride);
 }
 
 template <class T>

@@ -80,6 +80,13 @@ struct WallHit {
 namespace detail {
 struct SlotCtx;
 struct BodyCtx;
+// Packed body records for the contact kernel (World::kin_pos_, kin_vel_).
+struct alignas(32) KinPos {
+  double v[4];  // x, y, z, radius
+};
+struct alignas(64) KinVel {
+  double v[8];  // v, 0, omega, 0
+};
 }  // namespace detail
 
 // Energy bookkeeping with real masses (J).
@@ -231,6 +238,19 @@ class World {
     int steps_timed = 0;
   };
   Owned owned_;
+  // The contact kernel's packed copies of the bodies, read as whole records (lanes.hpp,
+  // gather4): x, y, z, radius and v, 0, omega, 0 per body. Written in full at each step()
+  // call (bodies may have been changed between calls) and kept by the body updates.
+  using KinPos = detail::KinPos;
+  using KinVel = detail::KinVel;
+  std::vector<KinPos> kin_pos_;
+  std::vector<KinVel> kin_vel_;
+  void pack_bodies();
+  void pack_body(std::size_t b) {
+    const Vec3 &p = bodies.pos[b], &v = bodies.vel[b], &w = bodies.omega[b];
+    kin_pos_[b] = KinPos{{p.x, p.y, p.z, bodies.radius[b]}};
+    kin_vel_[b] = KinVel{{v.x, v.y, v.z, 0.0, w.x, w.y, w.z, 0.0}};
+  }
   void build_owned(int nt);
   void partition_owned();
   void rebalance_owned();
