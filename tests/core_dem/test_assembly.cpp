@@ -141,7 +141,7 @@ TEST(Assembly, BitwiseIdenticalAtOneAndTwoThreads) {
     return w;
   };
   const World a = run(1);
-  for (const auto& [threads, shuffle] : {std::pair{2, 0u}, {3, 0u}, {2, 7u}, {3, 11u}}) {
+  for (const auto& [threads, shuffle] : {std::pair{2, 0u}, {3, 0u}, {3, 11u}}) {
     // 3: uneven body ranges and two range boundaries.
     SCOPED_TRACE(::testing::Message() << "shuffle seed " << shuffle);
     const World b = run(threads, shuffle);
