@@ -60,12 +60,8 @@ if(DEMCAL_NATIVE AND CMAKE_BUILD_TYPE STREQUAL "Release")
   target_compile_options(demcal_warnings INTERFACE -march=native)
 endif()
 
-# Provenance: git revision, build type and compiler, baked into demcal_provenance.
-execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-                OUTPUT_VARIABLE DEMCAL_GIT_REV OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT DEMCAL_GIT_REV)
-  set(DEMCAL_GIT_REV "unknown")
-endif()
+# Provenance: the build type and compiler are configured into io's build_info.hpp; the git
+# revision is read at build time (io/git_revision.cmake).
 
 add_subdirectory(core_dem)
 add_subdirectory(io)

@@ -1,0 +1,27 @@
+# Run at every build (target demcal_git_revision): writes the git revision the sources are at
+# into OUT, and only when it changed, so an unchanged tree rebuilds nothing. "+dirty" marks a
+# tree with uncommitted changes to tracked files; "unknown" a tree without git.
+execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${SRC}
+                OUTPUT_VARIABLE rev OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT rev)
+  set(rev "unknown")
+else()
+  execute_process(COMMAND git status --porcelain --untracked-files=no WORKING_DIRECTORY ${SRC}
+                  OUTPUT_VARIABLE changes OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+  if(changes)
+    string(APPEND rev "+dirty")
+  endif()
+endif()
+set(text "// Generated at build time by io/git_revision.cmake.
+namespace demcal::io::build_info {
+extern const char* const git_revision;
+const char* const git_revision = \"${rev}\";
+}  // namespace demcal::io::build_info
+")
+set(old "")
+if(EXISTS ${OUT})
+  file(READ ${OUT} old)
+endif()
+if(NOT old STREQUAL text)
+  file(WRITE ${OUT} "${text}")
+endif()
