@@ -795,8 +795,7 @@ template <bool Rotation, bool WithClumps, bool Hits>
       store(B.omega[b], wn);
     }
   }
-  x.kp[b] = KinPos{{xn.x, xn.y, xn.z, B.radius[b]}};
-  x.kv[b] = KinVel{{vn.x, vn.y, vn.z, 0.0, wn.x, wn.y, wn.z, 0.0}};
+  pack_kin(x.kp[b], x.kv[b], xn, B.radius[b], vn, wn);
   if (!is_finite(xn) || !is_finite(vn)) bad = std::min(bad, static_cast<long>(b));
   max_d2 = std::max(max_d2, norm2(xn - x.pos_at_rebuild[b]));
 }
@@ -877,9 +876,7 @@ template <bool Rotation, class Walls>
   for (std::size_t k = 0; k < kPlainRun; ++k) {
     max_d2 = std::max(max_d2, sq[3 * k] + sq[3 * k + 1] + sq[3 * k + 2]);
     const std::size_t b = b0 + k;
-    x.kp[b] = KinPos{{P[3 * k], P[3 * k + 1], P[3 * k + 2], B.radius[b]}};
-    x.kv[b] = KinVel{{V[3 * k], V[3 * k + 1], V[3 * k + 2], 0.0, W[3 * k], W[3 * k + 1],
-                             W[3 * k + 2], 0.0}};
+    pack_kin(x.kp[b], x.kv[b], B.pos[b], B.radius[b], B.vel[b], B.omega[b]);
   }
   if (!finite) {
     for (std::size_t k = 0; k < kPlainRun; ++k)

@@ -87,6 +87,12 @@ struct alignas(32) KinPos {
 struct alignas(64) KinVel {
   double v[8];  // v, 0, omega, 0
 };
+// A body's two records from its position, radius, velocity and spin.
+inline void pack_kin(KinPos& kp, KinVel& kv, const Vec3& p, double r, const Vec3& v,
+                     const Vec3& w) {
+  kp = KinPos{{p.x, p.y, p.z, r}};
+  kv = KinVel{{v.x, v.y, v.z, 0.0, w.x, w.y, w.z, 0.0}};
+}
 }  // namespace detail
 
 // Energy bookkeeping with real masses (J).
@@ -247,9 +253,8 @@ class World {
   std::vector<KinVel> kin_vel_;
   void pack_bodies();
   void pack_body(std::size_t b) {
-    const Vec3 &p = bodies.pos[b], &v = bodies.vel[b], &w = bodies.omega[b];
-    kin_pos_[b] = KinPos{{p.x, p.y, p.z, bodies.radius[b]}};
-    kin_vel_[b] = KinVel{{v.x, v.y, v.z, 0.0, w.x, w.y, w.z, 0.0}};
+    detail::pack_kin(kin_pos_[b], kin_vel_[b], bodies.pos[b], bodies.radius[b], bodies.vel[b],
+                     bodies.omega[b]);
   }
   void build_owned(int nt);
   void partition_owned();
