@@ -9,6 +9,7 @@
 // timed steps with the walls at rest. Prints ms per step, ball-steps per second, the slots
 // per ball and what they hold, the rebuilds in the timed part, and a state hash (equal hashes:
 // bitwise equal states, e.g. at 1 and 2 threads).
+#include <algorithm>
 #include <chrono>
 #include <cstdint>
 #include <cstdio>
@@ -18,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "demcal/dem/neighbor_search.hpp"
 #include "demcal/exp/scene.hpp"
 #include "demcal/exp/specimen.hpp"
 #include "demcal/exp/specimen_file.hpp"
@@ -34,7 +36,7 @@ using bench::state_hash;
 int usage(const std::string& why) {
   std::cerr << "specimen_bench: " << why << "\n"
             << "usage: specimen_bench --scene FILE --specimen FILE.h5 [--fidelity LEVEL] "
-               "[--set PATH=VALUE]... [--threads 1,2] [--warmup 250] [--steps 300] [--resort]\n";
+               "[--set PATH=VALUE]... [--threads 1,2] [--warmup 250] [--steps 300] [--resort] [--search N]\n";
   return io::kExitBadInput;
 }
 
@@ -46,6 +48,7 @@ int main(int argc, char** argv) {
   std::vector<int> threads{1, 2};
   long warmup = 250, steps = 300;
   bool resort = false;  // --resort: exp::morton_sort_specimen on the read specimen
+  long searches = 0;    // --search N: time N neighbour searches on the specimen instead
   try {
     for (int k = 1; k < argc; ++k) {
       const std::string a = argv[k];
@@ -74,6 +77,7 @@ int main(int argc, char** argv) {
       } else if (a == "--warmup") warmup = positive(value());
       else if (a == "--steps") steps = positive(value());
       else if (a == "--resort") resort = true;
+      else if (a == "--search") searches = positive(value());
       else return usage("unknown argument " + a);
     }
   } catch (const std::exception& e) {
@@ -94,6 +98,30 @@ int main(int argc, char** argv) {
     auto sorted = std::make_shared<exp::Specimen>(*spec);
     exp::morton_sort_specimen(*sorted);
     spec = sorted;
+  }
+  if (searches > 0) {
+    // The rebuild's neighbour search alone, on the specimen's positions with the test's skin
+    // (numerics.skin_fraction of the smallest radius): ms per search, the pairs found and a
+    // hash of the sorted pair list (any change to the search must keep it).
+    const double r_min = *std::min_element(spec->radius.begin(), spec->radius.end());
+    const double skin = scene.numerics.skin_fraction * r_min;
+    std::printf("scene %s, fidelity %s, %zu balls, skin %.3g mm, %ld searches\n",
+                scene.name.c_str(), scene.specimen.fidelity.name.c_str(), spec->pos.size(),
+                1e3 * skin, searches);
+    std::printf("%7s %12s %10s %18s\n", "threads", "ms/search", "pairs", "pairs hash");
+    for (int nt : threads) {
+      dem::NeighborSearch search;
+      std::vector<std::uint64_t> pairs;
+      search.find_pairs(spec->pos, spec->radius, skin, pairs, nt);  // warm-up
+      const auto t0 = std::chrono::steady_clock::now();
+      for (long k = 0; k < searches; ++k) search.find_pairs(spec->pos, spec->radius, skin, pairs, nt);
+      const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      std::uint64_t h = 1469598103934665603ull;
+      for (const std::uint64_t key : pairs) h = (h ^ key) * 1099511628211ull;
+      std::printf("%7d %12.2f %10zu   %016llx\n", nt, 1e3 * s / static_cast<double>(searches),
+                  pairs.size(), static_cast<unsigned long long>(h));
+    }
+    return io::kExitOk;
   }
   std::printf("scene %s, fidelity %s, %zu balls, %ld warm-up + %ld timed steps\n",
               scene.name.c_str(), scene.specimen.fidelity.name.c_str(), spec->pos.size(), warmup,

@@ -6,6 +6,7 @@ add_library(demcal_core_dem
   src/neighbor_search.cpp
   src/world.cpp
   src/world_clumps.cpp
+  src/world_reorder.cpp
   src/clumps.cpp
 )
 target_include_directories(demcal_core_dem PUBLIC include)

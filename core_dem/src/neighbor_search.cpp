@@ -1,6 +1,7 @@
-// Size-class cell lists. Classes double in radius from the smallest ball; each class has its
-// own grid with cells of 2 r_max(class) + skin, so a 3x3x3 look-up in a class of larger or equal
-// balls finds every partner within the skin.
+// Size-class cell lists. Classes grow by sqrt 2 in radius from the smallest ball; each class
+// has its own grid with cells of 2 r_max(class) + skin. Each ball looks for its partners in its
+// own class (at most 3 cells per axis) and in the classes of smaller balls, over the cells its
+// reach r + r_max(class) + skin touches there; a pair is thus found once, from its larger ball.
 #include "demcal/dem/neighbor_search.hpp"
 
 #include <omp.h>
@@ -24,12 +25,17 @@ void NeighborSearch::find_pairs(const std::vector<Vec3>& pos, const std::vector<
     lo = {std::min(lo.x, pos[i].x), std::min(lo.y, pos[i].y), std::min(lo.z, pos[i].z)};
     hi = {std::max(hi.x, pos[i].x), std::max(hi.y, pos[i].y), std::max(hi.z, pos[i].z)};
   }
+  // Classes of half an octave in radius (a ratio of sqrt 2): the cells of a class are sized
+  // for its largest ball, so a narrow class keeps them near its balls' own size. (Measured on
+  // the high level's 67,736 balls, radius ratio 7.3, one thread: a search took 76 ms with
+  // octave classes, 53 ms with half-octave ones, the same pairs.)
+  constexpr double inv_log = 2.0;  // 1 / log2(sqrt 2)
   const int n_classes =
-      std::max(1, static_cast<int>(std::floor(std::log2(r_max / r_min) + 1e-12)) + 1);
+      std::max(1, static_cast<int>(std::floor(std::log2(r_max / r_min) * inv_log + 1e-12)) + 1);
   grids_.assign(n_classes, Grid{});
   body_class_.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
-    int c = static_cast<int>(std::floor(std::log2(radius[i] / r_min) + 1e-12));
+    int c = static_cast<int>(std::floor(std::log2(radius[i] / r_min) * inv_log + 1e-12));
     c = std::clamp(c, 0, n_classes - 1);
     body_class_[i] = c;
     grids_[c].r_max = std::max(grids_[c].r_max, radius[i]);
@@ -91,33 +97,48 @@ void NeighborSearch::find_pairs(const std::vector<Vec3>& pos, const std::vector<
       const int a = body_class_[i];
       const Vec3 xi = pos[i];
       const double ri = radius[i];
-      for (int b = a; b < n_classes; ++b) {
+      const std::uint32_t ii = static_cast<std::uint32_t>(i);
+      // Each pair is found from its larger ball's class: i scans its own class (partners
+      // j > i) and every class of smaller balls, over the cells its reach can touch.
+      for (int b = 0; b <= a; ++b) {
         const Grid& g = grids_[b];
         if (g.start.empty()) continue;
-        int ix, iy, iz;
-        cell_coord(g, xi, ix, iy, iz);
-        for (int kz = std::max(iz - 1, 0); kz <= std::min(iz + 1, g.nz - 1); ++kz)
-          for (int ky = std::max(iy - 1, 0); ky <= std::min(iy + 1, g.ny - 1); ++ky)
-            for (int kx = std::max(ix - 1, 0); kx <= std::min(ix + 1, g.nx - 1); ++kx) {
-              const std::uint32_t cell = (static_cast<std::uint32_t>(kz) * g.ny + ky) * g.nx + kx;
-              for (std::uint32_t s = g.start[cell]; s < g.start[cell + 1]; ++s) {
-                const std::uint32_t j = g.bodies[s];
-                if (b == a && j <= i) continue;
-                const double reach = ri + radius[j] + skin;
-                if (norm2(pos[j] - xi) < reach * reach) {
-                  const std::uint32_t ii = static_cast<std::uint32_t>(i);
-                  local.push_back(ii < j ? pair_key(ii, j) : pair_key(j, ii));
-                }
-              }
+        const double reach = ri + g.r_max + skin;
+        int x0, y0, z0, x1, y1, z1;
+        cell_coord(g, xi - Vec3{reach, reach, reach}, x0, y0, z0);
+        cell_coord(g, xi + Vec3{reach, reach, reach}, x1, y1, z1);
+        for (int kz = z0; kz <= z1; ++kz)
+          for (int ky = y0; ky <= y1; ++ky) {
+            const std::uint32_t row = (static_cast<std::uint32_t>(kz) * g.ny + ky) * g.nx;
+            for (std::uint32_t s = g.start[row + x0]; s < g.start[row + x1 + 1]; ++s) {
+              const std::uint32_t j = g.bodies[s];
+              if (b == a && j <= ii) continue;
+              const double rr = ri + radius[j] + skin;
+              if (norm2(pos[j] - xi) < rr * rr)
+                local.push_back(ii < j ? pair_key(ii, j) : pair_key(j, ii));
             }
+          }
       }
     }
   }
+  // Sorted by key: a counting sort on the first index (O(pairs + bodies)), then each
+  // ball's few partners in order.
   std::size_t total = 0;
   for (const auto& v : thread_pairs_) total += v.size();
-  pairs.reserve(total);
-  for (const auto& v : thread_pairs_) pairs.insert(pairs.end(), v.begin(), v.end());
-  std::sort(pairs.begin(), pairs.end());
+  first_start_.assign(n + 1, 0);
+  for (const auto& v : thread_pairs_)
+    for (const std::uint64_t key : v) ++first_start_[pair_first(key) + 1];
+  for (std::size_t k = 1; k <= n; ++k) first_start_[k] += first_start_[k - 1];
+  pairs.resize(total);
+  fill_at_.assign(first_start_.begin(), first_start_.end() - 1);
+  for (const auto& v : thread_pairs_)
+    for (const std::uint64_t key : v) pairs[fill_at_[pair_first(key)]++] = key;
+  for (std::size_t k = 0; k < n; ++k) {
+    std::uint64_t* lo = pairs.data() + first_start_[k];
+    std::uint64_t* hi = pairs.data() + first_start_[k + 1];
+    for (std::uint64_t* p = lo + 1; p < hi; ++p)  // insertion sort: a handful per ball
+      for (std::uint64_t* q = p; q > lo && q[-1] > q[0]; --q) std::swap(q[-1], q[0]);
+  }
 }
 
 namespace {

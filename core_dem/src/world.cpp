@@ -123,7 +123,8 @@ void World::rebuild() {
   if (settings.skin > 0.0) {
     skin_ = settings.skin;
   } else {
-    skin_ = 0.4 * *std::min_element(bodies.radius.begin(), bodies.radius.end());
+    skin_ = settings.skin_fraction *
+            *std::min_element(bodies.radius.begin(), bodies.radius.end());
   }
   search_.find_pairs(bodies.pos, bodies.radius, skin_, pairs_, step_threads());
   if (!clumps.empty()) drop_clump_internal_pairs();
@@ -187,7 +188,10 @@ void World::update_wall_lists() {
 void World::update_slot_damping() {
   {
     const bool dn = ball_law.beta_n > 0.0, ds = ball_law.beta_s > 0.0;
-    for (std::size_t c = 0; c < contacts_.size(); ++c) {
+    const int nt = step_threads();
+    const std::ptrdiff_t nc = static_cast<std::ptrdiff_t>(contacts_.size());
+#pragma omp parallel for num_threads(nt) schedule(static) if (nt > 1)
+    for (std::ptrdiff_t c = 0; c < nc; ++c) {
       const std::uint32_t i = contacts_.i[c], j = contacts_.j[c];
       const Springs sp = ball_ball_springs(ball_law, bodies.radius[i], bodies.radius[j]);
       const double m_c = 1.0 / (bodies.inv_mass[i] + bodies.inv_mass[j]);
@@ -220,38 +224,56 @@ void World::update_timestep() {
     kt_reach.assign(n, 0.0);
     kr_reach.assign(n, 0.0);
   }
-  for (std::size_t c = 0; c < contacts_.size(); ++c) {
+  // Each slot's terms in parallel (each by the expression the sums used before), then the
+  // sums in slot order, serially: the bits do not depend on the threads.
+  const std::size_t nc = contacts_.size();
+  slot_stiff_.resize(nc);
+  {
+    const int nt = step_threads();
+    const std::ptrdiff_t ncs = static_cast<std::ptrdiff_t>(nc);
+#pragma omp parallel for num_threads(nt) schedule(static) if (nt > 1)
+    for (std::ptrdiff_t c = 0; c < ncs; ++c) {
+      const std::uint32_t i = contacts_.i[c], j = contacts_.j[c];
+      const double ri = bodies.radius[i], rj = bodies.radius[j];
+      const double gap = norm(bodies.pos[j] - bodies.pos[i]) - ri - rj;
+      const bool bonded = bonds && contacts_.bonded[c];
+      SlotStiffness& k = slot_stiff_[c];
+      const Springs s = ball_ball_springs(ball_law, ri, rj);
+      if (gap > 0.0 && !bonded) {  // within the skin only
+        k = {std::max(s.kn, s.ks), s.ks * ri * ri, s.ks * rj * rj, false};
+        continue;
+      }
+      double k_tr = std::max(s.kn, s.ks), k_sh = s.ks, k_bend = 0.0;
+      if (bonded) {
+        const BondGeometry g = bond_geometry(*bond_law, ri, rj);
+        k_tr += std::max(g.kn, g.ks) * g.area;
+        k_sh += g.ks * g.area;
+        k_bend = std::max(g.kn * g.inertia, g.ks * g.polar);
+      }
+      k = {k_tr, k_sh * ri * ri + k_bend, k_sh * rj * rj + k_bend, true};
+    }
+  }
+  for (std::size_t c = 0; c < nc; ++c) {
     const std::uint32_t i = contacts_.i[c], j = contacts_.j[c];
-    const double ri = bodies.radius[i], rj = bodies.radius[j];
-    const double gap = norm(bodies.pos[j] - bodies.pos[i]) - ri - rj;
-    const bool bonded = bonds && contacts_.bonded[c];
-    if (gap > 0.0 && !bonded) {
+    const SlotStiffness& k = slot_stiff_[c];
+    if (!k.touching) {
       if (scale_by_factor) {
-        const Springs s = ball_ball_springs(ball_law, ri, rj);
-        kt_reach[i] += std::max(s.kn, s.ks);
-        kt_reach[j] += std::max(s.kn, s.ks);
-        kr_reach[i] += s.ks * ri * ri;
-        kr_reach[j] += s.ks * rj * rj;
+        kt_reach[i] += k.t;
+        kt_reach[j] += k.t;
+        kr_reach[i] += k.r_i;
+        kr_reach[j] += k.r_j;
       }
       continue;
     }
-    const Springs s = ball_ball_springs(ball_law, ri, rj);
-    double k_tr = std::max(s.kn, s.ks), k_sh = s.ks, k_bend = 0.0;
-    if (bonded) {
-      const BondGeometry g = bond_geometry(*bond_law, ri, rj);
-      k_tr += std::max(g.kn, g.ks) * g.area;
-      k_sh += g.ks * g.area;
-      k_bend = std::max(g.kn * g.inertia, g.ks * g.polar);
-    }
-    kt[i] += k_tr;
-    kt[j] += k_tr;
-    kr[i] += k_sh * ri * ri + k_bend;
-    kr[j] += k_sh * rj * rj + k_bend;
+    kt[i] += k.t;
+    kt[j] += k.t;
+    kr[i] += k.r_i;
+    kr[j] += k.r_j;
     if (scale_by_factor) {
-      kt_reach[i] += k_tr;
-      kt_reach[j] += k_tr;
-      kr_reach[i] += k_sh * ri * ri + k_bend;
-      kr_reach[j] += k_sh * rj * rj + k_bend;
+      kt_reach[i] += k.t;
+      kt_reach[j] += k.t;
+      kr_reach[i] += k.r_i;
+      kr_reach[j] += k.r_j;
     }
   }
   double dt_min = std::numeric_limits<double>::infinity();

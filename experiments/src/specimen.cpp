@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <numbers>
+#include <numeric>
 #include <random>
 #include <sstream>
 
@@ -172,6 +173,7 @@ std::shared_ptr<const Specimen> generate_specimen(const Scene& scene,
   w.settings.dt_safety = scene.numerics.timestep_safety;
   w.settings.density_scaling_factor = scene.numerics.density_scaling;
   w.settings.threads = scene.numerics.threads;  // as the test's world (0: OpenMP's count)
+  w.settings.skin_fraction = scene.numerics.skin_fraction;
   w.settings.max_overlap_fraction = 1e9;  // the growth starts from random overlaps
   w.settings.rotation = true;
   w.ball_law.effective_modulus = scene.specimen.generation_modulus;
@@ -257,6 +259,18 @@ std::shared_ptr<const Specimen> generate_specimen(const Scene& scene,
                : w.clumps.member_start[clump_of[p] + 1] - w.clumps.member_start[clump_of[p]];
     }
   }
+  // The balls move far from the placement's order while they grow and settle: re-sort now
+  // and then (BodyOrder; sphere specimens above kMortonSortAbove balls), and keep body_of.
+  BodyOrder order(w, scene.numerics.resort_every);
+  auto advance = [&](long steps) {
+    w.step(steps);
+    const std::vector<std::size_t> moved = order.maybe_sort(w);
+    if (moved.empty()) return;
+    std::vector<std::size_t> new_of(moved.size());
+    for (std::size_t k = 0; k < moved.size(); ++k) new_of[moved[k]] = k;
+    for (std::size_t p = 0; p < body_of.size(); ++p)
+      if (clump_of[p] < 0) body_of[p] = new_of[body_of[p]];
+  };
   // Radius expansion in stages, cycling between them.
   const int stages = 20;
   const long cycle_steps = 400;
@@ -269,7 +283,7 @@ std::shared_ptr<const Specimen> generate_specimen(const Scene& scene,
         w.bodies.set_radius(body_of[p], 0.5 * diam[p] * s);
     }
     w.invalidate();
-    w.step(cycle_steps);
+    advance(cycle_steps);
     if (progress)
       progress({"growth " + std::to_string(k) + "/" + std::to_string(stages), w.step_count(),
                 w.rebuilds(), w.unbalanced_force_ratio()});
@@ -277,7 +291,7 @@ std::shared_ptr<const Specimen> generate_specimen(const Scene& scene,
   // Equilibrate: until the unbalanced-force ratio is small (or a step cap).
   long settle = 0;
   while (settle < 40000) {
-    w.step(500);
+    advance(500);
     settle += 500;
     const double ufr = w.unbalanced_force_ratio();
     if (progress) progress({"settle", w.step_count(), w.rebuilds(), ufr});
@@ -303,7 +317,7 @@ std::shared_ptr<const Specimen> generate_specimen(const Scene& scene,
     frictionless.friction = 0.0;
     w.set_ball_law(frictionless);
     for (int round = 0; round < 10 && deepest_overlap() > kDeep; ++round) {
-      w.step(2000);
+      advance(2000);
       if (progress)
         progress({"rearrange", w.step_count(), w.rebuilds(), w.unbalanced_force_ratio()});
     }
@@ -375,6 +389,26 @@ std::shared_ptr<const Specimen> generate_specimen(const Scene& scene,
   }
   morton_sort_specimen(*spec);
   return spec;
+}
+
+BodyOrder::BodyOrder(const dem::World& w, long every) {
+  const std::size_t n = w.bodies.size();
+  if (every <= 0 || !w.clumps.empty() || n <= kMortonSortAbove) return;
+  every_ = every;
+  last_ = w.step_count();
+  id_.resize(n);
+  std::iota(id_.begin(), id_.end(), 0u);
+}
+
+std::vector<std::size_t> BodyOrder::maybe_sort(dem::World& w) {
+  if (every_ <= 0 || w.step_count() - last_ < every_) return {};
+  std::vector<std::size_t> order = w.sort_bodies_morton();
+  std::vector<std::uint32_t> id(order.size());
+  for (std::size_t k = 0; k < order.size(); ++k) id[k] = id_[order[k]];
+  id_.swap(id);
+  last_ = w.step_count();
+  ++sorts_;
+  return order;
 }
 
 void morton_sort_specimen(Specimen& spec) {

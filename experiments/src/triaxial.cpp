@@ -26,6 +26,7 @@ dem::World build_triaxial_world(const Scene& scene, const Specimen& spec) {
   w.settings.dt_safety = scene.numerics.timestep_safety;
   w.settings.density_scaling_factor = scene.numerics.density_scaling;
   w.settings.threads = scene.numerics.threads;
+  w.settings.skin_fraction = scene.numerics.skin_fraction;
   // Generation may leave deep overlaps where the porosity is near the level's limit; they are
   // relieved by consolidation, so the overlap guard is strict only while shearing.
   w.settings.max_overlap_fraction = 1.0;
@@ -53,7 +54,10 @@ void set_servo(dem::Servo& s, bool on, double target, double gain, double vmax) 
   s.max_speed = vmax;
 }
 
-ParticleSnapshot take_snapshot(const dem::World& w, double time, double eps_1) {
+// Balls in the specimen's order (ids: first index of each current body; empty when the
+// world was never renumbered), so that a ball keeps its place in every snapshot.
+ParticleSnapshot take_snapshot(const dem::World& w, const std::vector<std::uint32_t>& ids,
+                               double time, double eps_1) {
   ParticleSnapshot snap;
   snap.time = time;
   snap.eps_1 = eps_1;
@@ -61,7 +65,10 @@ ParticleSnapshot take_snapshot(const dem::World& w, double time, double eps_1) {
   snap.xyz.reserve(3 * n);
   snap.radius.reserve(n);
   snap.speed.reserve(n);
-  for (std::size_t b = 0; b < n; ++b) {
+  std::vector<std::size_t> body_of(ids.size());
+  for (std::size_t k = 0; k < ids.size(); ++k) body_of[ids[k]] = k;
+  for (std::size_t id = 0; id < n; ++id) {
+    const std::size_t b = body_of.empty() ? id : body_of[id];
     const auto& x = w.bodies.pos[b];
     const auto& v = w.bodies.vel[b];
     snap.xyz.push_back(static_cast<float>(x.x));
@@ -85,6 +92,17 @@ TriaxialResult run_triaxial(const Scene& scene, const TriaxialRequest& req,
     if (!specimen) specimen = generate_specimen(scene);
     const Specimen& spec = *specimen;
     dem::World w = build_triaxial_world(scene, spec);
+    // Large specimens are re-sorted as they deform (BodyOrder); every stage steps through
+    // advance().
+    BodyOrder order(w, scene.numerics.resort_every);
+    auto advance = [&](long steps) {
+      w.step(steps);
+      order.maybe_sort(w);
+    };
+    auto snapshot = [&](double time, double eps_1) {
+      return take_snapshot(w, order.active() ? order.ids() : std::vector<std::uint32_t>{}, time,
+                           eps_1);
+    };
     res.summary.balls = static_cast<long>(spec.pos.size());
     res.summary.porosity = spec.porosity;
     const double sigma_3 = req.sigma_3;
@@ -117,7 +135,7 @@ TriaxialResult run_triaxial(const Scene& scene, const TriaxialRequest& req,
     // Equilibrate with the test's laws (the specimen was made with the generation modulus).
     w.stage = "equilibrate";
     for (int k = 0; k < 40; ++k) {
-      w.step(250);
+      advance(250);
       if (w.unbalanced_force_ratio() < pr.consolidation_ufr) break;
     }
     // Bonds.
@@ -136,7 +154,7 @@ TriaxialResult run_triaxial(const Scene& scene, const TriaxialRequest& req,
     bool converged = false;
     double worst_err = 0.0, ufr = 0.0;
     while (w.step_count() - consolidation_start < pr.consolidation_max_steps) {
-      w.step(pr.sample_every);
+      advance(pr.sample_every);
       const double e0 = std::abs(w.planes[0].stress / sigma_3 - 1);
       const double e1 = std::abs(w.planes[1].stress / sigma_3 - 1);
       const double e2 = std::abs(w.cylinder->stress / sigma_3 - 1);
@@ -211,9 +229,9 @@ TriaxialResult run_triaxial(const Scene& scene, const TriaxialRequest& req,
     const std::size_t snapshot_every =
         req.snapshot_every > 0 ? static_cast<std::size_t>(req.snapshot_every) : 0;
     std::size_t last_snapshot = 0;  // series size at the last snapshot
-    if (snapshot_every > 0) res.snapshots.push_back(take_snapshot(w, 0.0, 0.0));
+    if (snapshot_every > 0) res.snapshots.push_back(snapshot(0.0, 0.0));
     while (w.step_count() - shear_step0 < max_shear_steps) {
-      w.step(phase == Phase::Loading ? every : every_loop);
+      advance(phase == Phase::Loading ? every : every_loop);
       const double h = platen_gap(w), r = w.cylinder->radius;
       const double eps_1 = -(h - h0) / h0;
       const double eps_r = -(r - r0) / r0;
@@ -242,7 +260,7 @@ TriaxialResult run_triaxial(const Scene& scene, const TriaxialRequest& req,
       if (eps_1 > 0.002) max_s3_err = std::max(max_s3_err, std::abs(s3 / sigma_3 - 1));
       progress("shearing", eps_1, q);
       if (snapshot_every > 0 && s.size() % snapshot_every == 0) {
-        res.snapshots.push_back(take_snapshot(w, s.time.back(), eps_1));
+        res.snapshots.push_back(snapshot(s.time.back(), eps_1));
         last_snapshot = s.size();
       }
       switch (phase) {
@@ -281,7 +299,7 @@ TriaxialResult run_triaxial(const Scene& scene, const TriaxialRequest& req,
     }
     if (req.progress) std::fprintf(stderr, "\n");
     if (snapshot_every > 0 && s.size() > 0 && last_snapshot != s.size())
-      res.snapshots.push_back(take_snapshot(w, s.time.back(), s.eps_1.back()));
+      res.snapshots.push_back(snapshot(s.time.back(), s.eps_1.back()));
     const analysis::FailurePoint f = analysis::find_failure(s);
     res.summary.q_f = f.q_f;
     res.summary.eps_1_f = f.eps_1_f;
@@ -291,6 +309,8 @@ TriaxialResult run_triaxial(const Scene& scene, const TriaxialRequest& req,
     res.summary.max_inertial_number = max_i;
     res.summary.bonds_broken = w.bonds_broken();
     res.summary.steps = w.step_count();
+    res.summary.rebuilds = w.rebuilds();
+    res.summary.resorts = order.sorts();
     res.ok = true;
   } catch (const dem::DemError& e) {
     res.ok = false;

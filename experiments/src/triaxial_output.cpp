@@ -123,6 +123,8 @@ void write_triaxial_results(const std::string& dir, const Scene& scene,
     h5.write_attr(g, "steps", static_cast<long long>(s.steps));
     h5.write_attr(g, "bonds_installed", static_cast<long long>(s.bonds_installed));
     h5.write_attr(g, "bonds_broken", static_cast<long long>(s.bonds_broken));
+    h5.write_attr(g, "rebuilds", static_cast<long long>(s.rebuilds));
+    h5.write_attr(g, "resorts", static_cast<long long>(s.resorts));
     h5.write_attr(g, "porosity", s.porosity);
     h5.write_attr(g, "wall_seconds", s.wall_seconds);
     if (!r.snapshots.empty()) {

@@ -270,5 +270,48 @@ TEST(TriaxialSpecimen, MortonSortIsAnIdempotentPermutationAboveTheSerialSize) {
   EXPECT_EQ(std::memcmp(with_clump.pos.data(), big.pos.data(), n * sizeof(dem::Vec3)), 0);
 }
 
+
+// Reference: each ball's own radius (all distinct). BodyOrder re-sorts a world above
+// kSerialBelow balls every `every` steps and composes the orders, so ids()[k] is body k's
+// index before any sort: its radius must be the one that index had. At or below the serial
+// size it does nothing.
+TEST(TriaxialSpecimen, BodyOrderTracksEachBallThroughResorts) {
+  dem::World w;
+  w.ball_law.effective_modulus = 1e7;
+  add_triaxial_walls(w, 0.1, 0.2, w.ball_law);
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const std::size_t n = dem::WorldSettings::kSerialBelow + 300;
+  std::vector<double> radius0;
+  for (std::size_t b = 0; b < n; ++b) {
+    const double r = 0.002 + 1e-7 * static_cast<double>(b);
+    w.bodies.add_sphere({0.06 * u(rng), 0.06 * u(rng), 0.1 + 0.09 * u(rng)}, r, 2000.0,
+                        {u(rng), u(rng), u(rng)});  // random velocities: the order changes
+    radius0.push_back(r);
+  }
+  w.settings.local_damping = 0.0;
+  w.settings.max_overlap_fraction = 1e9;  // random placement: a few overlaps
+  BodyOrder order(w, 50);
+  ASSERT_TRUE(order.active());
+  for (int k = 0; k < 8; ++k) {
+    w.step(25);
+    order.maybe_sort(w);
+  }
+  EXPECT_EQ(order.sorts(), 4);
+  const std::vector<std::uint32_t>& ids = order.ids();
+  ASSERT_EQ(ids.size(), n);
+  std::size_t moved = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    ASSERT_EQ(w.bodies.radius[k], radius0[ids[k]]) << "body " << k;
+    moved += ids[k] != k;
+  }
+  EXPECT_GT(moved, n / 2);
+  dem::World small;
+  small.bodies.add_sphere({0, 0, 0}, 0.01, 2000.0);
+  EXPECT_FALSE(BodyOrder(small, 50).active());
+  EXPECT_TRUE(BodyOrder(small, 50).maybe_sort(small).empty());
+  EXPECT_FALSE(BodyOrder(w, 0).active());
+}
+
 }  // namespace
 }  // namespace demcal::exp

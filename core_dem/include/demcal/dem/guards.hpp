@@ -39,6 +39,8 @@ class GuardMonitor {
   void after_step(const World& w);
   // Starts the energy balance afresh (after radii, laws or bonds changed the stored energy).
   void reset_energy() { have_baseline_ = false; }
+  // The bodies were renumbered: the prescribed-motion list is remade before its next use.
+  void bodies_renumbered() { known_bodies_ = static_cast<std::size_t>(-1); }
   // J done on the bodies since the start by the walls and by bodies with prescribed motion.
   double external_work() const { return work_; }
 

@@ -1,6 +1,7 @@
 // Candidate pairs for ball-ball contacts: cell lists per size class, so the search stays O(N)
-// at large radius ratios (the paper's 11:1). A body of class a meets a body of class b >= a
-// by looking into the 27 cells around it in class b's grid, whose cells are sized for b.
+// at large radius ratios (the paper's 11:1). A body of class a meets the bodies of classes
+// b <= a by scanning the cells of class b's grid (sized for b) that its reach touches: the
+// few large balls scan many small cells, instead of every small ball scanning 27 large ones.
 #pragma once
 
 #include <cstdint>
@@ -33,6 +34,7 @@ class NeighborSearch {
   std::vector<int> body_class_;
   std::vector<std::uint32_t> cell_of_;
   std::vector<std::vector<std::uint64_t>> thread_pairs_;
+  std::vector<std::uint32_t> first_start_, fill_at_;  // the counting sort of the pairs
 };
 
 // Reference: every pair checked, O(N^2). For tests.

@@ -26,7 +26,8 @@ struct WorldSettings {
   bool rotation = true;        // false: no body rotates (spins never integrated)
   double fixed_dt = 0.0;       // s; 0 selects the automatic critical step
   double dt_safety = 0.8;      // global dt = safety * min_i sqrt(m_i / k_i)
-  double skin = 0.0;           // m; 0 selects 0.4 * smallest radius
+  double skin = 0.0;           // m; 0 selects skin_fraction * smallest radius
+  double skin_fraction = 0.4;
   // Ball-ball overlap guard: a pair stops the run when its overlap exceeds
   // overlap_limit(max_overlap_fraction, ri, rj) below; a ball-wall contact when it exceeds
   // this fraction of the ball radius.
@@ -129,6 +130,14 @@ class World {
   // Requires bond_law. Returns the number of new bonds.
   long install_bonds(double bond_gap);
 
+  // Renumbers the bodies: body order[k] becomes body k, with all its state (and its wall
+  // and contact history; contact slots follow their pairs). Not with clumps. Callers that
+  // keep body indices must map them too. Results after it are not bitwise those without it
+  // (per-body sums run in a new slot order), but the same at any thread count.
+  void reorder_bodies(const std::vector<std::size_t>& order);
+  // reorder_bodies along a Morton curve of the current positions; returns the order used.
+  std::vector<std::size_t> sort_bodies_morton();
+
   // Marks the neighbour lists and the timestep stale (after editing bodies or radii).
   void invalidate() {
     stale_ = true;
@@ -194,6 +203,13 @@ class World {
   std::vector<Vec3> slot_torque_;
   std::vector<std::uint32_t> slot_active_;
   std::vector<std::uint8_t> slot_listed_;
+  // update_timestep's per-slot stiffness terms: translational, rotational on i and on j, and
+  // whether the pair touches (or is bonded) rather than only being within the skin.
+  struct SlotStiffness {
+    double t, r_i, r_j;
+    bool touching;
+  };
+  std::vector<SlotStiffness> slot_stiff_;
   double skin_ = 0.0;
   double dt_ = 0.0;
   double time_ = 0.0;

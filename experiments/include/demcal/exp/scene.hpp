@@ -110,6 +110,12 @@ struct Numerics {
   // was shorter (the small ones) get the inertial mass it needs; 1 is off. The shear rate
   // still comes from the real density. Its error is measured by the fidelity study.
   double density_scaling = 1.0;
+  // Steps between Morton re-sorts of the bodies while generation and tests run (exp::
+  // BodyOrder; sphere scenes above WorldSettings::kSerialBelow balls only); 0 is off.
+  long resort_every = 2000;
+  // Neighbour-list skin as a fraction of the smallest ball radius (dem::WorldSettings::skin);
+  // pairs within it get a slot, and the lists are rebuilt when a ball has moved half of it.
+  double skin_fraction = 0.4;
 };
 
 struct Scene {

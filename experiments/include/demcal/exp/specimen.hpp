@@ -63,6 +63,29 @@ void add_triaxial_walls(dem::World& w, double radius, double height, const dem::
 // generate_specimen applies it; read_specimen_file callers may (a file written before it).
 void morton_sort_specimen(Specimen& spec);
 
+// Keeps a running world's bodies near Morton order (dem::World::sort_bodies_morton every
+// `every` steps) for the same worlds morton_sort_specimen sorts: sphere scenes above
+// WorldSettings::kSerialBelow balls; otherwise it does nothing. Balls drift from their
+// specimen's order as it deforms and the contact kernel's neighbour look-ups then miss the
+// caches. It tracks each body's first index (id) for output that names balls.
+class BodyOrder {
+ public:
+  BodyOrder(const dem::World& w, long every);
+  // Call between w.step() blocks: sorts when `every` steps have passed since the last sort.
+  // Returns the order used (body order[k] became body k), empty if it did not sort.
+  std::vector<std::size_t> maybe_sort(dem::World& w);
+  bool active() const { return every_ > 0; }
+  long sorts() const { return sorts_; }
+  // The first index of each current body.
+  const std::vector<std::uint32_t>& ids() const { return id_; }
+
+ private:
+  long every_ = 0;
+  long last_ = 0;
+  long sorts_ = 0;
+  std::vector<std::uint32_t> id_;
+};
+
 // Expected ball count of the same (no sampling), for tables and tests.
 double expected_ball_count(const Grading& grading, const Fidelity& level, double porosity);
 

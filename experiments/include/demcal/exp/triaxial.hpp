@@ -37,6 +37,8 @@ struct TriaxialSummary {
   long steps = 0;
   long bonds_installed = 0;
   long bonds_broken = 0;
+  long rebuilds = 0;  // neighbour-list rebuilds of the test (after generation)
+  long resorts = 0;   // Morton re-sorts of the bodies (numerics.resort_every)
   double porosity = 0;  // of the generated specimen
   double wall_seconds = 0;
   bool peak_found = false;
