@@ -636,40 +636,54 @@ template <bool Bonds>
 inline std::size_t contact_slots(BallContacts& C, std::size_t c0, std::size_t c1,
                                  const SlotCtx& x, Vec3* tq, std::uint32_t* act,
                                  std::uint8_t* listed, long& bad, long& broken) {
+  // Both passes run block by block, so the second finds the slots' indices and the bodies'
+  // records the first loaded still in cache, and the first prefetches the velocity records
+  // the second will read for its listed slots. The listed slots stay ascending and each
+  // slot's result is its own (whatever lanes it shares), so the blocking changes no bit.
+  // (Full level, 197k balls, 1 thread, best of 5 alternated specimen_bench runs: 47.2 ms per
+  // step unblocked, 46.6 blocked, 40.4 blocked with the prefetch; 256-slot blocks 43.1,
+  // 4,096 50.8; the prefetch alone 47.3. The 5k bench is unchanged.)
+  constexpr std::size_t kSlotBlock = 1024;
   std::size_t na = 0;
-  for (std::size_t c = c0; c < c1; c += kLanes) {
-    const std::size_t m = std::min(kLanes, c1 - c);
-    std::uint32_t ii[kLanes], jj[kLanes];
-    for (std::size_t k = 0; k < kLanes; ++k) {
-      const std::size_t s = c + (k < m ? k : m - 1);
-      ii[k] = C.i[s];
-      jj[k] = C.j[s];
-    }
-    V3 pi, pj;
-    VD ri, rj;
-    gather4(x.kp, ii, 4, pi.x, pi.y, pi.z, ri);
-    gather4(x.kp, jj, 4, pj.x, pj.y, pj.z, rj);
-    const V3 d = pj - pi;
-    const VD rsum = ri + rj;
-    const VM touch = dot(d, d) < rsum * rsum;
-    for (std::size_t k = 0; k < m; ++k) {
-      const std::size_t s = c + k;
-      bool bonded = false, broke = false;
-      if constexpr (Bonds) bonded = C.bonded[s] != 0, broke = C.broke[s] != 0;
-      listed[s] = touch[k] || bonded;
-      if (listed[s]) {
-        act[na++] = static_cast<std::uint32_t>(s);
-      } else if (C.fn[s] != 0.0 || broke) {
-        C.shear[s] = Vec3{};
-        C.force[s] = Vec3{};
-        C.fn[s] = 0.0;
-        if constexpr (Bonds) C.broke[s] = 0;
-        tq[2 * s] = tq[2 * s + 1] = Vec3{};
+  for (std::size_t b0 = c0; b0 < c1; b0 += kSlotBlock) {
+    const std::size_t b1 = std::min(b0 + kSlotBlock, c1);
+    const std::size_t first = na;
+    for (std::size_t c = b0; c < b1; c += kLanes) {
+      const std::size_t m = std::min(kLanes, b1 - c);
+      std::uint32_t ii[kLanes], jj[kLanes];
+      for (std::size_t k = 0; k < kLanes; ++k) {
+        const std::size_t s = c + (k < m ? k : m - 1);
+        ii[k] = C.i[s];
+        jj[k] = C.j[s];
+      }
+      V3 pi, pj;
+      VD ri, rj;
+      gather4(x.kp, ii, 4, pi.x, pi.y, pi.z, ri);
+      gather4(x.kp, jj, 4, pj.x, pj.y, pj.z, rj);
+      const V3 d = pj - pi;
+      const VD rsum = ri + rj;
+      const VM touch = dot(d, d) < rsum * rsum;
+      for (std::size_t k = 0; k < m; ++k) {
+        const std::size_t s = c + k;
+        bool bonded = false, broke = false;
+        if constexpr (Bonds) bonded = C.bonded[s] != 0, broke = C.broke[s] != 0;
+        listed[s] = touch[k] || bonded;
+        if (listed[s]) {
+          act[na++] = static_cast<std::uint32_t>(s);
+          __builtin_prefetch(x.kv + 8 * static_cast<std::size_t>(jj[k]));
+          __builtin_prefetch(x.kv + 8 * static_cast<std::size_t>(ii[k]));
+        } else if (C.fn[s] != 0.0 || broke) {
+          C.shear[s] = Vec3{};
+          C.force[s] = Vec3{};
+          C.fn[s] = 0.0;
+          if constexpr (Bonds) C.broke[s] = 0;
+          tq[2 * s] = tq[2 * s + 1] = Vec3{};
+        }
       }
     }
+    for (std::size_t k = first; k < na; k += kLanes)
+      slot_chunk<Bonds>(C, act + k, std::min(kLanes, na - k), x, tq, bad, broken);
   }
-  for (std::size_t k = 0; k < na; k += kLanes)
-    slot_chunk<Bonds>(C, act + k, std::min(kLanes, na - k), x, tq, bad, broken);
   return na;
 }
 
