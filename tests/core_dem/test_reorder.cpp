@@ -32,13 +32,14 @@ World bonded_box(int threads) {
   w.bond_law = b;
   LinearLaw wall = w.ball_law;
   wall.friction = 0.3;
-  demcal::dem::testing::add_box(w, 0.1, wall);
-  demcal::dem::testing::random_packing(w, 1200, 0.002, 0.006, 0.1, 9);
+  // Small enough for the sanitizer build (each step there is ~30x slower).
+  demcal::dem::testing::add_box(w, 0.07, wall);
+  demcal::dem::testing::random_packing(w, 500, 0.002, 0.006, 0.07, 9);
   w.settings.gravity = {0, 0, -200.0};  // settles the loose packing into contact quickly
   w.planes[5].speed = 0.2;
-  w.step(10000);
+  w.step(5000);
   w.install_bonds(2e-4);
-  w.step(1500);
+  w.step(1000);
   return w;
 }
 
@@ -63,8 +64,8 @@ TEST(Reorder, RoundTripRestoresTheStateBitwise) {
   // with shear force, intact bonds, broken bonds.
   long sheared = 0;
   for (const Vec3& s : w.contacts().shear) sheared += norm2(s) > 0.0;
-  EXPECT_GT(sheared, 500);
-  EXPECT_GT(w.bonds_intact(), 500);
+  EXPECT_GT(sheared, 200);
+  EXPECT_GT(w.bonds_intact(), 200);
   EXPECT_GT(w.bonds_broken(), 0);
   const std::vector<std::size_t> order = shuffled(n, 5);
   w.reorder_bodies(order);
@@ -99,8 +100,8 @@ TEST(Reorder, RoundTripRestoresTheStateBitwise) {
   // Both continue alike once the reference also rebuilds at this step (a renumbering forces
   // a rebuild; re-setting the law does the same without changing anything else).
   ref.set_ball_law(ref.ball_law);
-  w.step(1500);
-  ref.step(1500);
+  w.step(1000);
+  ref.step(1000);
   EXPECT_TRUE(same_bits(w.bodies.pos, ref.bodies.pos));
   EXPECT_EQ(w.bonds_broken(), ref.bonds_broken());
 }
@@ -115,7 +116,7 @@ TEST(Reorder, RenumberedRunFollowsTheSameBodies) {
   w.step(300);
   ref.step(300);
   // Only the order of each body's sums differs: the trajectories agree to rounding noise
-  // (measured: 4.3e-17 m at most; with the sign flip of the shear history, of the bond's
+  // (measured: 2.2e-18 m at most; with the sign flip of the shear history, of the bond's
   // shear force or of its bending moment left out, 2e-5 to 8e-5 m). Bound: 1e-12 m.
   double worst = 0.0;
   for (std::size_t k = 0; k < n; ++k)
@@ -135,10 +136,12 @@ TEST(Reorder, RenumberedRunFollowsTheSameBodies) {
 // A renumbering between steps is part of the inputs: the run after it is the same at any
 // thread count (the same check as Assembly.BitwiseIdenticalAtOneAndTwoThreads).
 TEST(Reorder, BitwiseIdenticalAtOneAndTwoThreadsAfterASort) {
-  auto run = [](int threads) {
-    World w = bonded_box(threads);
+  const World base = bonded_box(1);
+  auto run = [&base](int threads) {
+    World w = base;
+    w.settings.threads = threads;
     w.sort_bodies_morton();
-    w.step(1500);
+    w.step(1000);
     return w;
   };
   const World a = run(1), b = run(2);
