@@ -117,7 +117,8 @@ TEST(Reorder, RenumberedRunFollowsTheSameBodies) {
   ref.step(300);
   // Only the order of each body's sums differs: the trajectories agree to rounding noise
   // (measured: 2.2e-18 m at most; with the sign flip of the shear history, of the bond's
-  // shear force or of its bending moment left out, 2e-5 to 8e-5 m). Bound: 1e-12 m.
+  // shear force or of its bending moment left out, 1.8e-5 to 8e-5 m on this box or a larger
+  // one). Bound: 1e-12 m.
   double worst = 0.0;
   for (std::size_t k = 0; k < n; ++k)
     worst = std::max(worst, norm(w.bodies.pos[k] - ref.bodies.pos[order[k]]));
