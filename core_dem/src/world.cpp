@@ -91,12 +91,13 @@ void World::step(long n) {
 template <bool Bonds, bool Rotation, bool WithClumps>
 void World::step_impl(long n) {
   for (long s = 0; s < n; ++s) {
-    if (stale_ || 2.0 * max_disp_ > skin_) {
+    if (stale_ || 2.0 * max_disp_ > list_margin_) {
       rebuild();
-    } else if (max_disp_ + wall_list_disp_ + wall_drift_ > skin_) {
+    } else if (!frame_used_ && max_disp_ + wall_list_disp_ + wall_drift_ > skin_) {
       // The ball-ball slots are still valid; only walls may have come close. A body left off
       // a wall's list had a gap of at least skin, and only it and the wall move to close it
-      // (no factor 2, unlike two balls approaching each other).
+      // (no factor 2, unlike two balls approaching each other). In the walls' frame the
+      // walls move with it, and the rebuild bound keeps their lists valid too.
       update_wall_lists();
     }
     // On one thread the contact loop adds each slot's force and moments straight onto its
@@ -136,6 +137,7 @@ void World::rebuild() {
   acc_torque_.assign(n, Vec3{});
   pos_at_rebuild_ = bodies.pos;
   max_disp_ = 0.0;
+  capture_frame();
   const std::size_t nw = static_cast<std::size_t>(n_walls());
   if (nw > 8) throw DemError(DemError::Kind::Setup, "at most 8 walls (7 planes + a cylinder)");
   if (wall_shear_.size() != n * nw) wall_shear_.assign(n * nw, Vec3{});
@@ -145,6 +147,89 @@ void World::rebuild() {
   stale_ = false;
   update_timestep();
   update_slot_damping();
+}
+
+// The walls' frame (world.hpp, WallFrame): found at each rebuild from the walls as they are.
+void World::capture_frame() {
+  WallFrame f;
+  frame_a_ = {1.0, 1.0, 1.0};
+  frame_off_ = {};
+  frame_used_ = false;
+  list_margin_ = skin_;
+  f.r_max = bodies.size() ? *std::max_element(bodies.radius.begin(), bodies.radius.end()) : 0.0;
+  bool ok = settings.affine_rebuild && bodies.size() > 0;
+  for (std::size_t k = 0; ok && k < planes.size(); ++k) {
+    const Vec3 n = planes[k].normal;
+    const double c[3] = {n.x, n.y, n.z};
+    int axis = -1, sign = 0, zeros = 0;
+    for (int a = 0; a < 3; ++a) {
+      if (c[a] == 0.0) {
+        ++zeros;
+      } else if (c[a] == 1.0 || c[a] == -1.0) {
+        axis = a;
+        sign = c[a] > 0.0 ? 1 : -1;
+      }
+    }
+    if (zeros != 2 || axis < 0) {
+      ok = false;  // not axis-aligned
+      break;
+    }
+    int& slot = sign > 0 ? f.lo[axis] : f.hi[axis];
+    if (slot >= 0) ok = false;  // two planes facing the same way
+    slot = static_cast<int>(k);
+  }
+  for (int a = 0; ok && a < 3; ++a) {
+    if ((f.lo[a] >= 0) != (f.hi[a] >= 0)) ok = false;  // a plane without its opposite
+    if (f.lo[a] < 0) continue;
+    auto at = [a](const Vec3& p) { return a == 0 ? p.x : a == 1 ? p.y : p.z; };
+    f.lo0[a] = at(planes[f.lo[a]].point);
+    f.span0[a] = at(planes[f.hi[a]].point) - f.lo0[a];
+    if (!(f.span0[a] > 0.0)) ok = false;
+  }
+  if (ok && cylinder) {
+    if (f.lo[0] >= 0 || f.lo[1] >= 0 || !(cylinder->radius > 0.0)) ok = false;
+    f.cyl_xy = true;
+    f.cx0 = cylinder->cx;
+    f.cy0 = cylinder->cy;
+    f.radius0 = cylinder->radius;
+  }
+  f.n_planes = planes.size();
+  f.has_cylinder = cylinder.has_value();
+  f.active = ok;
+  frame_ = f;
+}
+
+// The map from the positions at the rebuild that the next body pass measures from, and the
+// bound on its displacement the rebuild test uses.
+void World::current_frame() {
+  frame_a_ = {1.0, 1.0, 1.0};
+  frame_off_ = {};
+  frame_used_ = false;
+  list_margin_ = skin_;
+  const WallFrame& f = frame_;
+  // Walls added or removed since the rebuild (without invalidate()): plain displacements.
+  if (!f.active || f.n_planes != planes.size() || f.has_cylinder != cylinder.has_value()) return;
+  double a[3] = {1.0, 1.0, 1.0}, off[3] = {0.0, 0.0, 0.0};
+  for (int k = 0; k < 3; ++k) {
+    if (f.lo[k] < 0) continue;
+    auto at = [k](const Vec3& p) { return k == 0 ? p.x : k == 1 ? p.y : p.z; };
+    const double lo = at(planes[f.lo[k]].point), span = at(planes[f.hi[k]].point) - lo;
+    if (!(span > 0.0)) return;  // the walls have crossed: measure plain displacements
+    a[k] = span / f.span0[k];
+    off[k] = lo - a[k] * f.lo0[k];
+  }
+  if (f.cyl_xy) {
+    if (!(cylinder->radius > 0.0)) return;
+    a[0] = a[1] = cylinder->radius / f.radius0;
+    off[0] = cylinder->cx - a[0] * f.cx0;
+    off[1] = cylinder->cy - a[1] * f.cy0;
+  }
+  const double a_min = std::min({a[0], a[1], a[2]});
+  if (!(a_min > 0.0) || !std::isfinite(a_min)) return;
+  frame_a_ = {a[0], a[1], a[2]};
+  frame_off_ = {off[0], off[1], off[2]};
+  frame_used_ = true;
+  list_margin_ = a_min >= 1.0 ? skin_ : a_min * skin_ - (1.0 - a_min) * 2.0 * f.r_max;
 }
 
 void World::update_wall_lists() {
@@ -699,12 +784,20 @@ struct BodyCtx {
   Vec3* wall_shear;
   const std::uint8_t* wall_near;
   const Vec3* pos_at_rebuild;
+  // The walls' frame of this pass (World::current_frame): the reference point of a body is
+  // fa * x0 + fo per component, and fa24 / fo24 repeat them for 8 bodies' 24 components.
+  double fa[3], fo[3];
+  double fa24[24], fo24[24];
   KinPos* kp;  // the contact kernel's packed copies, kept here
   KinVel* kv;
   double dt, alpha, max_frac;
   Vec3 g;
   bool gravity;
 };
+
+inline Vec3 frame_point(const BodyCtx& x, const Vec3& p0) {
+  return {x.fa[0] * p0.x + x.fo[0], x.fa[1] * p0.y + x.fo[1], x.fa[2] * p0.z + x.fo[2]};
+}
 
 // Where a body's wall contacts go: added onto its block's partial sums (Hits false), or
 // stored per (body, wall) for the ordered sum after the parallel pass (Hits true).
@@ -833,7 +926,7 @@ template <bool Rotation, bool WithClumps, bool Hits>
   }
   pack_kin(x.kp[b], x.kv[b], xn, B.radius[b], vn, wn);
   if (!is_finite(xn) || !is_finite(vn)) bad = std::min(bad, static_cast<long>(b));
-  max_d2 = std::max(max_d2, norm2(xn - x.pos_at_rebuild[b]));
+  max_d2 = std::max(max_d2, norm2(xn - frame_point(x, x.pos_at_rebuild[b])));
 }
 
 // kLanes-wide form of integrate_body for 8 consecutive bodies without flags (free, not clump
@@ -905,7 +998,9 @@ template <bool Rotation, class Walls>
       const VD w(W + q, stdx::element_aligned);
       (w + damped(t, w) * VD(si + q, stdx::element_aligned)).copy_to(W + q, stdx::element_aligned);
     }
-    const VD dd = xn - VD(P0 + q, stdx::element_aligned);
+    const VD ref = VD(x.fa24 + q, stdx::element_aligned) * VD(P0 + q, stdx::element_aligned) +
+                   VD(x.fo24 + q, stdx::element_aligned);
+    const VD dd = xn - ref;
     (dd * dd).copy_to(sq + q, stdx::element_aligned);
     finite = finite && stdx::all_of(stdx::isfinite(xn)) && stdx::all_of(stdx::isfinite(vn));
   }
@@ -976,6 +1071,17 @@ BodyCtx World::body_ctx() {
   x.wall_shear = wall_shear_.data();
   x.wall_near = wall_near_.data();
   x.pos_at_rebuild = pos_at_rebuild_.data();
+  current_frame();
+  const double fa[3] = {frame_a_.x, frame_a_.y, frame_a_.z};
+  const double fo[3] = {frame_off_.x, frame_off_.y, frame_off_.z};
+  for (int k = 0; k < 3; ++k) {
+    x.fa[k] = fa[k];
+    x.fo[k] = fo[k];
+  }
+  for (int e = 0; e < 24; ++e) {
+    x.fa24[e] = fa[e % 3];
+    x.fo24[e] = fo[e % 3];
+  }
   x.kp = kin_pos_.data();
   x.kv = kin_vel_.data();
   x.dt = dt_;
@@ -1435,6 +1541,7 @@ long World::install_bonds(double bond_gap) {
     owned_.valid = false;
     pos_at_rebuild_ = bodies.pos;
     max_disp_ = 0.0;
+    capture_frame();
     update_wall_lists();
   }
   long added = 0;

@@ -193,8 +193,7 @@ int main(int argc, char** argv) {
               spec->wall_seconds);
   std::vector<exp::TriaxialResult> results(pressures.size());
   const bool parallel = pressures.size() > 1;
-#pragma omp parallel for schedule(dynamic) if (parallel)
-  for (std::size_t k = 0; k < pressures.size(); ++k) {
+  auto run_one = [&](std::size_t k) {
     exp::TriaxialRequest req;
     req.sigma_3 = pressures[k];
     req.cycles = cycles;
@@ -208,6 +207,16 @@ int main(int argc, char** argv) {
       results[k].failure = e.what();
       results[k].summary.sigma_3 = pressures[k];
     }
+  };
+  // One test runs outside any parallel region: inside one, even a team of one thread (an
+  // `if (false)` region), each of the step's parallel regions is nested, and libgomp starts
+  // fresh threads for every nested region instead of reusing its pool (measured on the
+  // full level, 2 threads: 818 worker threads created in 40 s, libgomp 15 % of the samples).
+  if (parallel) {
+#pragma omp parallel for schedule(dynamic)
+    for (std::size_t k = 0; k < pressures.size(); ++k) run_one(k);
+  } else {
+    for (std::size_t k = 0; k < pressures.size(); ++k) run_one(k);
   }
   std::cout << exp::summary_table(results);
   if (!out_dir.empty()) {

@@ -174,6 +174,7 @@ std::shared_ptr<const Specimen> generate_specimen(const Scene& scene,
   w.settings.density_scaling_factor = scene.numerics.density_scaling;
   w.settings.threads = scene.numerics.threads;  // as the test's world (0: OpenMP's count)
   w.settings.skin_fraction = scene.numerics.skin_fraction;
+  w.settings.affine_rebuild = scene.numerics.affine_rebuild;
   w.settings.max_overlap_fraction = 1e9;  // the growth starts from random overlaps
   w.settings.rotation = true;
   w.ball_law.effective_modulus = scene.specimen.generation_modulus;

@@ -27,6 +27,7 @@ dem::World build_triaxial_world(const Scene& scene, const Specimen& spec) {
   w.settings.density_scaling_factor = scene.numerics.density_scaling;
   w.settings.threads = scene.numerics.threads;
   w.settings.skin_fraction = scene.numerics.skin_fraction;
+  w.settings.affine_rebuild = scene.numerics.affine_rebuild;
   // Generation may leave deep overlaps where the porosity is near the level's limit; they are
   // relieved by consolidation, so the overlap guard is strict only while shearing.
   w.settings.max_overlap_fraction = 1.0;

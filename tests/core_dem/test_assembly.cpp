@@ -36,6 +36,13 @@ TEST(Assembly, FrictionlessUndampedConservesEnergy) {
     p.speed = 0.0;
   }
   w.settings.local_damping = 0.0;
+  // The release runs at half the usual step (safety 0.4): the drift is the leapfrog's error at
+  // contact onsets and depends on the packing, which the compaction's history sets (how
+  // often the lists are rebuilt moves the step's re-estimates, and the run is chaotic).
+  // Measured over packing seeds 1-8 and 21, each compacted with the walls' frame on and
+  // off (18 packings): 0.006-0.24 % at safety 0.4, against 0.04-3.2 % at 0.8.
+  w.settings.dt_safety = 0.4;
+  w.invalidate();
   std::mt19937_64 rng(2);
   std::normal_distribution<double> v(0.0, 0.1);
   for (Vec3& x : w.bodies.vel) x = {v(rng), v(rng), v(rng)};
@@ -55,10 +62,12 @@ TEST(Assembly, FrictionlessUndampedConservesEnergy) {
   // over the run, not the last: the trajectory is chaotic; measured 0.0118 J).
   EXPECT_GT(e0.kinetic, 0.02 * total0);
   EXPECT_GT(kinetic_max, 0.5 * e0.kinetic);
-  // This bound holds for this packing (seed 21: 0.19 % release, 0.08 % sanitizer build) but
-  // not for every one: over packing seeds 1-8 (release) the worst drift was 0.03-2.9 %, and a
-  // rounding-level change of the springs (kn * (1/L) for kn / L) moved the sanitizer build's
-  // run here to 5.6 %. Diagnosed (session 7, probe stepping one step at a time, frozen step):
+  // At safety 0.8 this bound held for this packing (seed 21: 0.19 % release, 0.08 % sanitizer
+  // build) but not for every one: over packing seeds 1-8 (release) the worst drift was
+  // 0.03-2.9 %, a rounding-level change of the springs (kn * (1/L) for kn / L) moved the
+  // sanitizer build's run here to 5.6 %, and session 10's walls' frame (another compaction
+  // history) 1.6 %; hence the half step above. Diagnosed (session 7, probe stepping one step
+  // at a time, frozen step):
   // it is the leapfrog's truncation error at contact onsets, not lost contacts. Packing seed 2
   // drifts 0.98 % over the same simulated time at this step, 0.044 % at half of it and 0.020 %
   // at a quarter; a brute-force check of every touching pair before each of its 1e5 steps
@@ -80,7 +89,11 @@ TEST(Assembly, ServoWallReachesAndHoldsTargetStress) {
   top.servo.enabled = true;
   top.servo.target_stress = 1e5;
   top.servo.max_speed = 0.5;
-  w.step(40000);
+  // The packing collapses under the servo and then settles; when depends on its history
+  // (chaotic): with the plain rebuild test the top wall had stopped by 35,000 steps, with the
+  // walls' frame a late collapse moved it at 40,000-45,000 and it was still by 50,000 (with a
+  // fixed step both runs give the same bits: NeighborSearch.WallFrame*).
+  w.step(60000);
   double worst = 0.0;
   for (int k = 0; k < 20; ++k) {
     w.step(200);

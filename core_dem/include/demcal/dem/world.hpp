@@ -28,6 +28,11 @@ struct WorldSettings {
   double dt_safety = 0.8;      // global dt = safety * min_i sqrt(m_i / k_i)
   double skin = 0.0;           // m; 0 selects skin_fraction * smallest radius
   double skin_fraction = 0.4;
+  // Rebuild on the bodies' displacement from the walls' homogeneous deformation since the
+  // last rebuild (World::WallFrame) instead of from where they were: a specimen squeezed by
+  // its platens keeps its lists far longer. Only where every wall is an axis-aligned plane
+  // of an opposite pair or the cylinder; elsewhere, and when false, as before.
+  bool affine_rebuild = true;
   // Ball-ball overlap guard: a pair stops the run when its overlap exceeds
   // overlap_limit(max_overlap_fraction, ri, rj) below; a ball-wall contact when it exceeds
   // this fraction of the ball radius.
@@ -217,14 +222,40 @@ class World {
   long rebuilds_ = 0;
   long bonds_broken_ = 0;
   bool stale_ = true;
-  double max_disp_ = 0.0;
+  double max_disp_ = 0.0;  // largest |x - frame(x at rebuild)| of the last body pass
+  // The walls' frame (world.cpp): per axis, the pair of opposite planes (normals +e, -e) or
+  // the cylinder (x and y) that deform it, and their positions at the last rebuild. A body
+  // pass measures each body's displacement from a*x0 + off, the point its position at the
+  // rebuild x0 would have reached if the walls' homogeneous deformation (per-axis stretch
+  // a) had carried it. Two bodies d0 apart at the rebuild are then at least
+  // a_min d0 - 2 max_disp apart, so a pair left off the lists (d0 >= r_i + r_j + skin)
+  // cannot touch while 2 max_disp <= a_min skin - (1 - a_min) 2 r_max (list_margin_), and a
+  // body left off a framed wall's list cannot reach it while max_disp <= a_min skin -
+  // (1 - a_min) r_max, which that already implies. Not active: a = 1, off = 0, the
+  // displacement itself, margin skin, and the wall lists refreshed on their own bound.
+  struct WallFrame {
+    bool active = false;
+    int lo[3] = {-1, -1, -1}, hi[3] = {-1, -1, -1};  // plane indices (normal +e, -e)
+    bool cyl_xy = false;                              // x and y follow the cylinder
+    double lo0[3] = {0, 0, 0}, span0[3] = {0, 0, 0};
+    double cx0 = 0.0, cy0 = 0.0, radius0 = 0.0;
+    double r_max = 0.0;  // largest body radius at the rebuild
+    std::size_t n_planes = 0;  // the walls it was made with
+    bool has_cylinder = false;
+  };
+  WallFrame frame_;
+  Vec3 frame_a_{1.0, 1.0, 1.0}, frame_off_{};  // the map of the last body pass
+  bool frame_used_ = false;                     // that map came from the frame
+  double list_margin_ = 0.0;                    // its bound on 2 max_disp_ (above)
+  void capture_frame();
+  void current_frame();  // sets frame_a_, frame_off_, frame_used_, list_margin_
   double wall_drift_ = 0.0;      // largest wall displacement since the wall lists were made
   double wall_list_disp_ = 0.0;  // max_disp_ when the wall lists were made
   // Ball-wall history: shear force per (wall, body), wall 0..planes-1 then the cylinder,
   // stored [body * n_walls + wall].
   std::vector<Vec3> wall_shear_;
   // Per body, a bit per wall within reach (r + skin) at the last rebuild; the wall loop
-  // visits only those. Refreshed when max_disp_ + wall_list_disp_ + wall_drift_ (a bound
+  // visits only those. Without the walls' frame, refreshed when max_disp_ + wall_list_disp_ + wall_drift_ (a bound
   // on a body's displacement since the lists plus a wall's) exceeds the skin, the least gap
   // of a body left off a list. (At skin / 2, as before session 5, the bound passed it for the
   // second half of every rebuild cycle, and the lists were remade at every step there; now

@@ -116,6 +116,9 @@ struct Numerics {
   // Neighbour-list skin as a fraction of the smallest ball radius (dem::WorldSettings::skin);
   // pairs within it get a slot, and the lists are rebuilt when a ball has moved half of it.
   double skin_fraction = 0.4;
+  // Rebuild the lists on displacements from the walls' homogeneous deformation
+  // (dem::WorldSettings::affine_rebuild); false: on displacements themselves.
+  bool affine_rebuild = true;
 };
 
 struct Scene {
