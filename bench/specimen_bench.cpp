@@ -8,7 +8,8 @@
 // protocol's first equilibration block), bonds installed as the protocol does, then `steps`
 // timed steps with the walls at rest. Prints ms per step, ball-steps per second, the slots
 // per ball and what they hold, the rebuilds in the timed part, and a state hash (equal hashes:
-// bitwise equal states, e.g. at 1 and 2 threads).
+// bitwise equal states, e.g. at 1 and 2 threads). --rebuild-every K forces a rebuild every K
+// timed steps (World::invalidate): against K = steps, what a rebuild costs.
 #include <algorithm>
 #include <chrono>
 #include <cstdint>
@@ -36,7 +37,8 @@ using bench::state_hash;
 int usage(const std::string& why) {
   std::cerr << "specimen_bench: " << why << "\n"
             << "usage: specimen_bench --scene FILE --specimen FILE.h5 [--fidelity LEVEL] "
-               "[--set PATH=VALUE]... [--threads 1,2] [--warmup 250] [--steps 300] [--resort] [--search N]\n";
+               "[--set PATH=VALUE]... [--threads 1,2] [--warmup 250] [--steps 300] [--resort] [--search N] "
+               "[--rebuild-every K]\n";
   return io::kExitBadInput;
 }
 
@@ -49,6 +51,7 @@ int main(int argc, char** argv) {
   long warmup = 250, steps = 300;
   bool resort = false;  // --resort: exp::morton_sort_specimen on the read specimen
   long searches = 0;    // --search N: time N neighbour searches on the specimen instead
+  long rebuild_every = 0;  // --rebuild-every K: the timed steps remake the lists every K steps
   try {
     for (int k = 1; k < argc; ++k) {
       const std::string a = argv[k];
@@ -78,6 +81,7 @@ int main(int argc, char** argv) {
       else if (a == "--steps") steps = positive(value());
       else if (a == "--resort") resort = true;
       else if (a == "--search") searches = positive(value());
+      else if (a == "--rebuild-every") rebuild_every = positive(value());
       else return usage("unknown argument " + a);
     }
   } catch (const std::exception& e) {
@@ -141,7 +145,14 @@ int main(int argc, char** argv) {
       w.stage = "timed";
       const long r0 = w.rebuilds();
       const auto t0 = std::chrono::steady_clock::now();
-      w.step(steps);
+      if (rebuild_every > 0) {  // a forced rebuild (lists, step, masses, walls) every K steps
+        for (long done = 0; done < steps; done += rebuild_every) {
+          w.invalidate();
+          w.step(std::min(rebuild_every, steps - done));
+        }
+      } else {
+        w.step(steps);
+      }
       const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       const dem::BallContacts& C = w.contacts();
       std::size_t touching = 0, bonded = 0, listed = 0;
