@@ -175,11 +175,17 @@ void World::capture_frame() {
       break;
     }
     int& slot = sign > 0 ? f.lo[axis] : f.hi[axis];
-    if (slot >= 0) ok = false;  // two planes facing the same way
+    if (slot >= 0) {  // two planes facing the same way
+      ok = false;
+      break;
+    }
     slot = static_cast<int>(k);
   }
   for (int a = 0; ok && a < 3; ++a) {
-    if ((f.lo[a] >= 0) != (f.hi[a] >= 0)) ok = false;  // a plane without its opposite
+    if ((f.lo[a] >= 0) != (f.hi[a] >= 0)) {  // a plane without its opposite
+      ok = false;
+      break;
+    }
     if (f.lo[a] < 0) continue;
     auto at = [a](const Vec3& p) { return a == 0 ? p.x : a == 1 ? p.y : p.z; };
     f.lo0[a] = at(planes[f.lo[a]].point);

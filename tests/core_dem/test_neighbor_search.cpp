@@ -125,7 +125,8 @@ TEST(NeighborSearch, WallFrameKeepsEveryContactWithFewerRebuilds) {
       p.servo.max_speed = 0.2;
     }
   }
-  for (int k = 0; k < 40; ++k) {
+  // (Step counts kept small for the sanitizer build, where this test took 64 s at 25,000.)
+  for (int k = 0; k < 32; ++k) {
     plain.step(250);
     framed.step(250);
     expect_touching_pairs_listed(framed, (k + 1) * 250);
@@ -137,12 +138,12 @@ TEST(NeighborSearch, WallFrameKeepsEveryContactWithFewerRebuilds) {
     w->planes[1].speed = 0.2;
   }
   const double z0 = framed.planes[1].point.z;
-  for (int k = 0; k < 60; ++k) {
+  for (int k = 0; k < 40; ++k) {
     plain.step(250);
     framed.step(250);
-    expect_touching_pairs_listed(framed, 10000 + (k + 1) * 250);
+    expect_touching_pairs_listed(framed, 8000 + (k + 1) * 250);
   }
-  EXPECT_LT(framed.planes[1].point.z, z0 - 0.002);  // 15,000 steps at 0.2 m/s
+  EXPECT_LT(framed.planes[1].point.z, z0 - 0.002);  // 10,000 steps at 0.2 m/s
   EXPECT_GT(framed.contacts().size(), 0u);
   for (std::size_t b = 0; b < plain.bodies.size(); ++b) {
     ASSERT_EQ(std::memcmp(&plain.bodies.pos[b], &framed.bodies.pos[b], sizeof(Vec3)), 0) << b;
