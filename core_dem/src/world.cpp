@@ -24,6 +24,8 @@ namespace {
 
 constexpr std::size_t kBlock = 1024;  // bodies per fixed reduction block
 
+double component(const Vec3& p, int axis) { return axis == 0 ? p.x : axis == 1 ? p.y : p.z; }
+
 std::string body_text(std::size_t b, const Bodies& bodies) {
   std::ostringstream s;
   s << "body " << b << " (radius " << bodies.radius[b] << " m, at " << bodies.pos[b].x << ", "
@@ -187,9 +189,8 @@ void World::capture_frame() {
       break;
     }
     if (f.lo[a] < 0) continue;
-    auto at = [a](const Vec3& p) { return a == 0 ? p.x : a == 1 ? p.y : p.z; };
-    f.lo0[a] = at(planes[f.lo[a]].point);
-    f.span0[a] = at(planes[f.hi[a]].point) - f.lo0[a];
+    f.lo0[a] = component(planes[f.lo[a]].point, a);
+    f.span0[a] = component(planes[f.hi[a]].point, a) - f.lo0[a];
     if (!(f.span0[a] > 0.0)) ok = false;
   }
   if (ok && cylinder) {
@@ -218,8 +219,8 @@ void World::current_frame() {
   double a[3] = {1.0, 1.0, 1.0}, off[3] = {0.0, 0.0, 0.0};
   for (int k = 0; k < 3; ++k) {
     if (f.lo[k] < 0) continue;
-    auto at = [k](const Vec3& p) { return k == 0 ? p.x : k == 1 ? p.y : p.z; };
-    const double lo = at(planes[f.lo[k]].point), span = at(planes[f.hi[k]].point) - lo;
+    const double lo = component(planes[f.lo[k]].point, k);
+    const double span = component(planes[f.hi[k]].point, k) - lo;
     if (!(span > 0.0)) return;  // the walls have crossed: measure plain displacements
     a[k] = span / f.span0[k];
     off[k] = lo - a[k] * f.lo0[k];

@@ -194,10 +194,7 @@ double World::integrate_clumps(bool rotation) {
       bad = std::min(bad, static_cast<long>(k));
     for (std::uint32_t e = C.member_start[k]; e < C.member_start[k + 1]; ++e) {
       const std::uint32_t b = C.member[e];
-      const Vec3 p0 = pos_at_rebuild_[b];
-      const Vec3 ref{frame_a_.x * p0.x + frame_off_.x, frame_a_.y * p0.y + frame_off_.y,
-                     frame_a_.z * p0.z + frame_off_.z};
-      max_d2 = std::max(max_d2, norm2(B.pos[b] - ref));
+      max_d2 = std::max(max_d2, norm2(B.pos[b] - frame_ref(pos_at_rebuild_[b])));
       pack_body(b);  // the contact kernel's copy: place_members moved it
     }
   }

@@ -15,6 +15,17 @@
 namespace demcal::dem {
 namespace {
 
+// Every touching pair has a slot (brute force over all pairs).
+void expect_touching_pairs_listed(const World& w, int step) {
+  const auto touching = brute_force_pairs(w.bodies.pos, w.bodies.radius, 0.0);
+  const BallContacts& c = w.contacts();
+  std::vector<std::uint64_t> slots;
+  for (std::size_t k = 0; k < c.size(); ++k) slots.push_back(pair_key(c.i[k], c.j[k]));
+  std::sort(slots.begin(), slots.end());
+  for (std::uint64_t key : touching)
+    ASSERT_TRUE(std::binary_search(slots.begin(), slots.end(), key)) << "step " << step;
+}
+
 TEST(NeighborSearch, MatchesBruteForceAtRadiusRatio11) {
   World w;
   const int placed = testing::random_packing(w, 1500, 0.00235, 0.0256, 0.4, 7);
@@ -46,25 +57,9 @@ TEST(NeighborSearch, WorldContactsFollowMotion) {
   for (Vec3& x : w.bodies.vel) x = {v(rng), v(rng), v(rng)};
   for (int round = 0; round < 20; ++round) {
     w.step(200);
-    const auto touching = brute_force_pairs(w.bodies.pos, w.bodies.radius, 0.0);
-    const BallContacts& c = w.contacts();
-    std::vector<std::uint64_t> slots;
-    for (std::size_t k = 0; k < c.size(); ++k) slots.push_back(pair_key(c.i[k], c.j[k]));
-    for (std::uint64_t key : touching)
-      ASSERT_TRUE(std::binary_search(slots.begin(), slots.end(), key)) << "round " << round;
+    expect_touching_pairs_listed(w, 200 * (round + 1));
   }
   EXPECT_GT(w.rebuilds(), 3);
-}
-
-// Every touching pair has a slot (brute force over all pairs).
-void expect_touching_pairs_listed(const World& w, int step) {
-  const auto touching = brute_force_pairs(w.bodies.pos, w.bodies.radius, 0.0);
-  const BallContacts& c = w.contacts();
-  std::vector<std::uint64_t> slots;
-  for (std::size_t k = 0; k < c.size(); ++k) slots.push_back(pair_key(c.i[k], c.j[k]));
-  std::sort(slots.begin(), slots.end());
-  for (std::uint64_t key : touching)
-    ASSERT_TRUE(std::binary_search(slots.begin(), slots.end(), key)) << "step " << step;
 }
 
 // A small triaxial cell: balls (radius ratio 4) inside a cylinder of radius 0.05 m between

@@ -249,6 +249,10 @@ class World {
   double list_margin_ = 0.0;                    // its bound on 2 max_disp_ (above)
   void capture_frame();
   void current_frame();  // sets frame_a_, frame_off_, frame_used_, list_margin_
+  Vec3 frame_ref(const Vec3& p0) const {  // where the last pass's map takes p0
+    return {frame_a_.x * p0.x + frame_off_.x, frame_a_.y * p0.y + frame_off_.y,
+            frame_a_.z * p0.z + frame_off_.z};
+  }
   double wall_drift_ = 0.0;      // largest wall displacement since the wall lists were made
   double wall_list_disp_ = 0.0;  // max_disp_ when the wall lists were made
   // Ball-wall history: shear force per (wall, body), wall 0..planes-1 then the cylinder,
