@@ -87,11 +87,17 @@ void NeighborSearch::find_pairs(const std::vector<Vec3>& pos, const std::vector<
 
   const int n_threads = threads > 0 ? threads : omp_get_max_threads();
   thread_pairs_.resize(n_threads);
+  thread_count_.resize(n_threads);
+  range_start_.assign(static_cast<std::size_t>(n_threads) + 1, 0);
+  first_start_.resize(n + 1);
   for (auto& v : thread_pairs_) v.clear();
 #pragma omp parallel num_threads(n_threads)
   {
-    std::vector<std::uint64_t>& local = thread_pairs_[omp_get_thread_num()];
-    local.clear();
+    // (A nested region may get fewer threads than asked for: the work below is split over
+    // the team there is.)
+    const int tid = omp_get_thread_num();
+    const std::size_t team = static_cast<std::size_t>(omp_get_num_threads());
+    std::vector<std::uint64_t>& local = thread_pairs_[tid];
 #pragma omp for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
       const int a = body_class_[i];
@@ -120,24 +126,46 @@ void NeighborSearch::find_pairs(const std::vector<Vec3>& pos, const std::vector<
           }
       }
     }
-  }
-  // Sorted by key: a counting sort on the first index (O(pairs + bodies)), then each
-  // ball's few partners in order.
-  std::size_t total = 0;
-  for (const auto& v : thread_pairs_) total += v.size();
-  first_start_.assign(n + 1, 0);
-  for (const auto& v : thread_pairs_)
-    for (const std::uint64_t key : v) ++first_start_[pair_first(key) + 1];
-  for (std::size_t k = 1; k <= n; ++k) first_start_[k] += first_start_[k - 1];
-  pairs.resize(total);
-  fill_at_.assign(first_start_.begin(), first_start_.end() - 1);
-  for (const auto& v : thread_pairs_)
-    for (const std::uint64_t key : v) pairs[fill_at_[pair_first(key)]++] = key;
-  for (std::size_t k = 0; k < n; ++k) {
-    std::uint64_t* lo = pairs.data() + first_start_[k];
-    std::uint64_t* hi = pairs.data() + first_start_[k + 1];
-    for (std::uint64_t* p = lo + 1; p < hi; ++p)  // insertion sort: a handful per ball
-      for (std::uint64_t* q = p; q > lo && q[-1] > q[0]; --q) std::swap(q[-1], q[0]);
+    // Sorted by key, in parallel: a counting sort on the first index (O(pairs + bodies)),
+    // then each ball's few partners in order. The sorted keys do not depend on the threads.
+    // 1. Each thread counts its pairs per first body.
+    std::vector<std::uint32_t>& count = thread_count_[tid];
+    count.assign(n, 0);
+    for (const std::uint64_t key : local) ++count[pair_first(key)];
+#pragma omp barrier
+    // 2. Each thread's range of first bodies: its pairs in all.
+    const std::size_t f0 = n * tid / team, f1 = n * (tid + 1) / team;
+    std::size_t in_range = 0;
+    for (std::size_t f = f0; f < f1; ++f)
+      for (std::size_t t = 0; t < team; ++t) in_range += thread_count_[t][f];
+    range_start_[tid + 1] = in_range;
+#pragma omp barrier
+#pragma omp single
+    {
+      for (std::size_t t = 0; t < team; ++t) range_start_[t + 1] += range_start_[t];
+      pairs.resize(range_start_[team]);
+      first_start_[n] = static_cast<std::uint32_t>(range_start_[team]);
+    }
+    // 3. Where each thread's pairs of each first body go (the counts become positions).
+    std::size_t at = range_start_[tid];
+    for (std::size_t f = f0; f < f1; ++f) {
+      first_start_[f] = static_cast<std::uint32_t>(at);
+      for (std::size_t t = 0; t < team; ++t) {
+        const std::uint32_t c = thread_count_[t][f];
+        thread_count_[t][f] = static_cast<std::uint32_t>(at);
+        at += c;
+      }
+    }
+#pragma omp barrier
+    for (const std::uint64_t key : local) pairs[count[pair_first(key)]++] = key;
+#pragma omp barrier
+    // 4. Each first body's partners: insertion sort, a handful per ball.
+    for (std::size_t f = f0; f < f1; ++f) {
+      std::uint64_t* lo = pairs.data() + first_start_[f];
+      std::uint64_t* hi = pairs.data() + first_start_[f + 1];
+      for (std::uint64_t* p = lo + 1; p < hi; ++p)
+        for (std::uint64_t* q = p; q > lo && q[-1] > q[0]; --q) std::swap(q[-1], q[0]);
+    }
   }
 }
 

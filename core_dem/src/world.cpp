@@ -131,9 +131,9 @@ void World::rebuild() {
   }
   search_.find_pairs(bodies.pos, bodies.radius, skin_, pairs_, step_threads());
   if (!clumps.empty()) drop_clump_internal_pairs();
-  contacts_.rebuild(pairs_);
-  // The contact kernel's per-slot moments belong to the old slots.
-  slot_torque_.assign(2 * contacts_.size(), Vec3{});
+  contacts_.rebuild(pairs_, step_threads());
+  // (The contact kernel's per-slot moments, slot_torque_, are resized by the step that
+  // writes them, and only the slots it wrote are read.)
   owned_.valid = false;
   acc_force_.assign(n, Vec3{});
   acc_torque_.assign(n, Vec3{});
@@ -1543,8 +1543,7 @@ long World::install_bonds(double bond_gap) {
   if (bond_gap >= skin_) {
     search_.find_pairs(bodies.pos, bodies.radius, bond_gap * 1.01, pairs_, step_threads());
     if (!clumps.empty()) drop_clump_internal_pairs();
-    contacts_.rebuild(pairs_);
-    slot_torque_.assign(2 * contacts_.size(), Vec3{});
+    contacts_.rebuild(pairs_, step_threads());
     owned_.valid = false;
     pos_at_rebuild_ = bodies.pos;
     max_disp_ = 0.0;

@@ -36,9 +36,12 @@ TEST(NeighborSearch, MatchesBruteForceAtRadiusRatio11) {
   std::vector<std::uint64_t> pairs;
   for (int round = 0; round < 20; ++round) {
     const double skin = 0.001 * (1 + round % 3);
-    search.find_pairs(w.bodies.pos, w.bodies.radius, skin, pairs);
     const auto expected = brute_force_pairs(w.bodies.pos, w.bodies.radius, skin);
-    ASSERT_EQ(pairs, expected) << "round " << round;
+    // The scan and the counting sort split over 1 to 4 threads (one search object, so its
+    // buffers are reused across thread counts too).
+    const int threads = 1 + round % 4;
+    search.find_pairs(w.bodies.pos, w.bodies.radius, skin, pairs, threads);
+    ASSERT_EQ(pairs, expected) << "round " << round << ", " << threads << " threads";
     EXPECT_GE(search.size_classes(), 4);
     for (Vec3& x : w.bodies.pos) x += Vec3{jitter(rng), jitter(rng), jitter(rng)};
   }

@@ -29,12 +29,26 @@ struct BallContacts {
   std::vector<double> fn;
   std::vector<std::uint8_t> broke;  // set in the step a bond broke
 
+ private:
+  // Kept across rebuilds, so a rebuild writes into memory already mapped (a fresh array of
+  // this size is mmapped and zero-faulted page by page at every rebuild): for each new slot
+  // its old slot (or none), and one spare array per element type that the history arrays
+  // are gathered into, one array at a time, and swapped with.
+  std::vector<std::uint32_t> src_, spare_i_, spare_j_;
+  std::vector<Vec3> spare_v3_;
+  std::vector<double> spare_d_;
+  std::vector<std::uint8_t> spare_u8_;
+
+ public:
+
   bool has_bonds() const { return !bonded.empty(); }
   std::size_t size() const { return i.size(); }
 
   // Replaces the slots by `pairs` (sorted keys) plus every still-bonded old pair, carrying
-  // history (and fn) over for pairs present before.
-  void rebuild(const std::vector<std::uint64_t>& pairs);
+  // history (and fn) over for pairs present before. The merge runs on `threads` OpenMP
+  // threads (0: all available) by ranges of the first body; the result does not depend on
+  // them. The outputs (force, damp_n, damp_s, broke) are zero after it.
+  void rebuild(const std::vector<std::uint64_t>& pairs, int threads = 1);
 
   void enable_bonds();
 

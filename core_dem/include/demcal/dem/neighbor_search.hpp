@@ -33,8 +33,12 @@ class NeighborSearch {
   std::vector<Grid> grids_;
   std::vector<int> body_class_;
   std::vector<std::uint32_t> cell_of_;
+  // The counting sort of the pairs: each thread's pairs and its count (then write position)
+  // per first body, each thread's range of first bodies, and where each first body's go.
   std::vector<std::vector<std::uint64_t>> thread_pairs_;
-  std::vector<std::uint32_t> first_start_, fill_at_;  // the counting sort of the pairs
+  std::vector<std::vector<std::uint32_t>> thread_count_;
+  std::vector<std::size_t> range_start_;
+  std::vector<std::uint32_t> first_start_;
 };
 
 // Reference: every pair checked, O(N^2). For tests.
