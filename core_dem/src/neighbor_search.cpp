@@ -79,9 +79,16 @@ void NeighborSearch::find_pairs(const std::vector<Vec3>& pos, const std::vector<
     for (int c = 0; c < n_classes; ++c)
       if (!grids_[c].start.empty())
         fill[c].assign(grids_[c].start.begin(), grids_[c].start.end() - 1);
+    for (Grid& g : grids_) g.xyzr.resize(4 * g.bodies.size());
     for (std::size_t i = 0; i < n; ++i) {
       const int c = body_class_[i];
-      grids_[c].bodies[fill[c][cell_of_[i]]++] = static_cast<std::uint32_t>(i);
+      const std::uint32_t at = fill[c][cell_of_[i]]++;
+      grids_[c].bodies[at] = static_cast<std::uint32_t>(i);
+      double* q = &grids_[c].xyzr[4 * static_cast<std::size_t>(at)];
+      q[0] = pos[i].x;
+      q[1] = pos[i].y;
+      q[2] = pos[i].z;
+      q[3] = radius[i];
     }
   }
 
@@ -116,12 +123,15 @@ void NeighborSearch::find_pairs(const std::vector<Vec3>& pos, const std::vector<
         for (int kz = z0; kz <= z1; ++kz)
           for (int ky = y0; ky <= y1; ++ky) {
             const std::uint32_t row = (static_cast<std::uint32_t>(kz) * g.ny + ky) * g.nx;
-            for (std::uint32_t s = g.start[row + x0]; s < g.start[row + x1 + 1]; ++s) {
+            // The candidates' coordinates in cell order: one contiguous run per row.
+            const std::uint32_t s1 = g.start[row + x1 + 1];
+            for (std::uint32_t s = g.start[row + x0]; s < s1; ++s) {
+              const double* q = &g.xyzr[4 * static_cast<std::size_t>(s)];
+              const double rr = ri + q[3] + skin;
+              if (!(norm2(Vec3{q[0], q[1], q[2]} - xi) < rr * rr)) continue;
               const std::uint32_t j = g.bodies[s];
               if (b == a && j <= ii) continue;
-              const double rr = ri + radius[j] + skin;
-              if (norm2(pos[j] - xi) < rr * rr)
-                local.push_back(ii < j ? pair_key(ii, j) : pair_key(j, ii));
+              local.push_back(ii < j ? pair_key(ii, j) : pair_key(j, ii));
             }
           }
       }

@@ -345,31 +345,58 @@ void World::update_timestep() {
       k = {k_tr, k_sh * ri * ri + k_bend, k_sh * rj * rj + k_bend, true};
     }
   }
-  for (std::size_t c = 0; c < nc; ++c) {
-    const std::uint32_t i = contacts_.i[c], j = contacts_.j[c];
-    const SlotStiffness& k = slot_stiff_[c];
-    if (!k.touching) {
-      if (scale_by_factor) {
-        kt_reach[i] += k.t;
-        kt_reach[j] += k.t;
-        kr_reach[i] += k.r_i;
-        kr_reach[j] += k.r_j;
+  // The sums per body in slot order, as a serial loop over the slots adds them, split over
+  // ranges of bodies: in slot order (i, j) a body's slots as j (partner i below it) all
+  // come before its slots as i, so each thread first adds, in slot order, the j sides that
+  // fall in its range (reading every slot's j), then the i sides of its range, which are
+  // one run of slots. The same additions in the same order per body: the same bits.
+  {
+    const int nt = step_threads();
+    const std::size_t T = static_cast<std::size_t>(nt);
+    std::vector<std::size_t> first_slot(T + 1, nc);
+    first_slot[0] = 0;
+    for (std::size_t t = 1; t < T; ++t)
+      first_slot[t] = static_cast<std::size_t>(
+          std::lower_bound(contacts_.i.begin(), contacts_.i.end(),
+                           static_cast<std::uint32_t>(n * t / T)) -
+          contacts_.i.begin());
+    auto add = [&](std::size_t b, const SlotStiffness& k, double r) {
+      if (!k.touching) {
+        if (scale_by_factor) {
+          kt_reach[b] += k.t;
+          kr_reach[b] += r;
+        }
+        return;
       }
-      continue;
-    }
-    kt[i] += k.t;
-    kt[j] += k.t;
-    kr[i] += k.r_i;
-    kr[j] += k.r_j;
-    if (scale_by_factor) {
-      kt_reach[i] += k.t;
-      kt_reach[j] += k.t;
-      kr_reach[i] += k.r_i;
-      kr_reach[j] += k.r_j;
+      kt[b] += k.t;
+      kr[b] += r;
+      if (scale_by_factor) {
+        kt_reach[b] += k.t;
+        kr_reach[b] += r;
+      }
+    };
+#pragma omp parallel num_threads(nt) if (nt > 1)
+    {
+      const std::size_t team = static_cast<std::size_t>(omp_get_num_threads());
+      for (std::size_t t = static_cast<std::size_t>(omp_get_thread_num()); t < T; t += team) {
+        const std::uint32_t b0 = static_cast<std::uint32_t>(n * t / T);
+        const std::uint32_t b1 = static_cast<std::uint32_t>(n * (t + 1) / T);
+        for (std::size_t c = 0; c < nc; ++c) {
+          const std::uint32_t j = contacts_.j[c];
+          if (j >= b0 && j < b1) add(j, slot_stiff_[c], slot_stiff_[c].r_j);
+        }
+        for (std::size_t c = first_slot[t]; c < first_slot[t + 1]; ++c)
+          add(contacts_.i[c], slot_stiff_[c], slot_stiff_[c].r_i);
+      }
     }
   }
+  // Per body (a minimum is the same whatever the order it is taken in).
   double dt_min = std::numeric_limits<double>::infinity();
-  for (std::size_t b = 0; b < n; ++b) {
+  const std::ptrdiff_t nb = static_cast<std::ptrdiff_t>(n);
+  const int nt_b = step_threads();
+#pragma omp parallel for num_threads(nt_b) schedule(static) reduction(min : dt_min) if (nt_b > 1)
+  for (std::ptrdiff_t bi = 0; bi < nb; ++bi) {
+    const std::size_t b = static_cast<std::size_t>(bi);
     const double r = bodies.radius[b];
     const Springs self = ball_ball_springs(ball_law, r, r);
     double k_wall = 0.0;
@@ -427,6 +454,7 @@ void World::update_timestep() {
     if (scale_by_factor) {
       const double target = dt_ / settings.dt_safety;
       const double t2 = target * target;
+#pragma omp parallel for num_threads(nt_b) schedule(static) if (nt_b > 1)
       for (std::size_t b = 0; b < n; ++b) {
         const double m = bodies.mass[b], r = bodies.radius[b];
         bodies.inv_mass[b] = 1.0 / std::max(m, kt_reach[b] * t2);

@@ -29,6 +29,7 @@ class NeighborSearch {
     double r_max = 0.0;
     std::vector<std::uint32_t> start;   // CSR offsets, size cells + 1
     std::vector<std::uint32_t> bodies;  // body indices, cell by cell, increasing within a cell
+    std::vector<double> xyzr;           // x, y, z, r of bodies[s] at 4 s (a contiguous scan)
   };
   std::vector<Grid> grids_;
   std::vector<int> body_class_;
