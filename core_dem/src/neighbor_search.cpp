@@ -42,6 +42,7 @@ void NeighborSearch::find_pairs(const std::vector<Vec3>& pos, const std::vector<
   }
   const Vec3 ext = hi - lo;
   cell_of_.resize(n);
+  at_of_.resize(n);
   for (int c = 0; c < n_classes; ++c) {
     Grid& g = grids_[c];
     if (g.r_max == 0.0) continue;
@@ -84,6 +85,7 @@ void NeighborSearch::find_pairs(const std::vector<Vec3>& pos, const std::vector<
       const int c = body_class_[i];
       const std::uint32_t at = fill[c][cell_of_[i]]++;
       grids_[c].bodies[at] = static_cast<std::uint32_t>(i);
+      at_of_[i] = at;
       double* q = &grids_[c].xyzr[4 * static_cast<std::size_t>(at)];
       q[0] = pos[i].x;
       q[1] = pos[i].y;
@@ -111,8 +113,11 @@ void NeighborSearch::find_pairs(const std::vector<Vec3>& pos, const std::vector<
       const Vec3 xi = pos[i];
       const double ri = radius[i];
       const std::uint32_t ii = static_cast<std::uint32_t>(i);
-      // Each pair is found from its larger ball's class: i scans its own class (partners
-      // j > i) and every class of smaller balls, over the cells its reach can touch.
+      // Each pair is found from its larger ball's class: i scans every class of smaller
+      // balls over the cells its reach can touch, and its own class over the half of them
+      // that come after it in the class's cell order (the later rows, and in its own row
+      // the bodies after it), so a pair in one class is found once, from the body first in
+      // that order. (Both bodies' reach boxes hold the other, so either may be the first.)
       for (int b = 0; b <= a; ++b) {
         const Grid& g = grids_[b];
         if (g.start.empty()) continue;
@@ -120,17 +125,24 @@ void NeighborSearch::find_pairs(const std::vector<Vec3>& pos, const std::vector<
         int x0, y0, z0, x1, y1, z1;
         cell_coord(g, xi - Vec3{reach, reach, reach}, x0, y0, z0);
         cell_coord(g, xi + Vec3{reach, reach, reach}, x1, y1, z1);
+        const bool own = b == a;
+        const std::uint32_t own_row = own ? cell_of_[i] - cell_of_[i] % g.nx : 0;
+        if (own) z0 = static_cast<int>(cell_of_[i] / g.nx / g.ny);  // (earlier layers: before)
         for (int kz = z0; kz <= z1; ++kz)
           for (int ky = y0; ky <= y1; ++ky) {
             const std::uint32_t row = (static_cast<std::uint32_t>(kz) * g.ny + ky) * g.nx;
+            std::uint32_t s0 = g.start[row + x0];
+            if (own) {
+              if (row < own_row) continue;
+              if (row == own_row) s0 = at_of_[i] + 1;
+            }
             // The candidates' coordinates in cell order: one contiguous run per row.
             const std::uint32_t s1 = g.start[row + x1 + 1];
-            for (std::uint32_t s = g.start[row + x0]; s < s1; ++s) {
+            for (std::uint32_t s = s0; s < s1; ++s) {
               const double* q = &g.xyzr[4 * static_cast<std::size_t>(s)];
               const double rr = ri + q[3] + skin;
               if (!(norm2(Vec3{q[0], q[1], q[2]} - xi) < rr * rr)) continue;
               const std::uint32_t j = g.bodies[s];
-              if (b == a && j <= ii) continue;
               local.push_back(ii < j ? pair_key(ii, j) : pair_key(j, ii));
             }
           }

@@ -33,7 +33,8 @@ class NeighborSearch {
   };
   std::vector<Grid> grids_;
   std::vector<int> body_class_;
-  std::vector<std::uint32_t> cell_of_;
+  std::vector<std::uint32_t> cell_of_;  // each body's cell in its class's grid
+  std::vector<std::uint32_t> at_of_;    // and its place in that grid's bodies
   // The counting sort of the pairs: each thread's pairs and its count (then write position)
   // per first body, each thread's range of first bodies, and where each first body's go.
   std::vector<std::vector<std::uint64_t>> thread_pairs_;
