@@ -25,6 +25,12 @@ built=$(date +%s)
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1
 export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 export OMP_NUM_THREADS=2
+# Waiting threads sleep instead of spinning. The tests run two at a time (-j 2) on 2 cores,
+# and some ask for 3 threads: with libgomp's spinning waits each barrier then waits for a
+# core that the other test's spinning thread holds. Session 11's clean-clone CI:
+# Assembly.BitwiseIdenticalAtOneAndTwoThreads took 528.5 s here (6.9 s in the release job).
+# The wait policy changes no result, only how idle threads wait.
+export OMP_WAIT_POLICY=passive
 ctest --preset asan -j 2 -L unit -E "$SLOW"
 end=$(date +%s)
 echo "ci_sanitizers: build $((built - start)) s, tests $((end - built)) s"

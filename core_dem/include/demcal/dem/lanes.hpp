@@ -22,7 +22,7 @@
 
 #include "demcal/dem/vec3.hpp"
 
-#if defined(__AVX512F__)
+#if defined(__AVX__)
 #include <immintrin.h>
 #endif
 
@@ -74,7 +74,33 @@ template <class F>
 }
 [[gnu::always_inline]] inline V3 gather3(const Vec3* v, const std::uint32_t* idx) {
   const double* p = &v[0].x;
+#if defined(__AVX__)
+  if constexpr (kLanes == 4) {
+    // x, y of each element by a 128-bit load (elements 0 with 2, 1 with 3), then unpacks; z
+    // element by element. (A 256-bit load would read past the last element.)
+    auto xy = [&](std::size_t k) { return _mm_loadu_pd(p + 3 * static_cast<std::size_t>(idx[k])); };
+    const __m256d a = _mm256_insertf128_pd(_mm256_castpd128_pd256(xy(0)), xy(2), 1);
+    const __m256d b = _mm256_insertf128_pd(_mm256_castpd128_pd256(xy(1)), xy(3), 1);
+    return {VD(_mm256_unpacklo_pd(a, b)), VD(_mm256_unpackhi_pd(a, b)), gather(p + 2, idx, 3)};
+  }
+#endif
   return {gather(p, idx, 3), gather(p + 1, idx, 3), gather(p + 2, idx, 3)};
+}
+// The lanes of a as kLanes Vec3 (stores only: the same values as lane by lane).
+[[gnu::always_inline]] inline void rows(const V3& a, Vec3* out) {
+#if defined(__AVX__)
+  if constexpr (kLanes == 4) {
+    const __m256d x = static_cast<__m256d>(a.x), y = static_cast<__m256d>(a.y);
+    const __m256d lo = _mm256_unpacklo_pd(x, y), hi = _mm256_unpackhi_pd(x, y);  // 0 2, 1 3
+    _mm_storeu_pd(&out[0].x, _mm256_castpd256_pd128(lo));
+    _mm_storeu_pd(&out[1].x, _mm256_castpd256_pd128(hi));
+    _mm_storeu_pd(&out[2].x, _mm256_extractf128_pd(lo, 1));
+    _mm_storeu_pd(&out[3].x, _mm256_extractf128_pd(hi, 1));
+    for (std::size_t k = 0; k < 4; ++k) out[k].z = a.z[k];
+    return;
+  }
+#endif
+  for (std::size_t k = 0; k < kLanes; ++k) out[k] = Vec3{a.x[k], a.y[k], a.z[k]};
 }
 
 // rotate_into_plane_d lane by lane, every arm computed (the exact formula only where a
@@ -127,6 +153,25 @@ template <class F>
     b = VD(_mm512_permutex2var_pd(t1, lo, t3));
     c = VD(_mm512_permutex2var_pd(t0, hi, t2));
     d = VD(_mm512_permutex2var_pd(t1, hi, t3));
+    return;
+  }
+#endif
+#if defined(__AVX__)
+  if constexpr (kLanes == 4) {
+    // Each record's halves (x, y) and (z, r) by 128-bit loads, two records per register
+    // (0 with 2, 1 with 3), then one unpack per output.
+    auto half = [&](std::size_t k, std::size_t h) {
+      return _mm_loadu_pd(base + stride * static_cast<std::size_t>(idx[k]) + 2 * h);
+    };
+    auto pair = [&](std::size_t k, std::size_t h) {
+      return _mm256_insertf128_pd(_mm256_castpd128_pd256(half(k, h)), half(k + 2, h), 1);
+    };
+    const __m256d lo0 = pair(0, 0), lo1 = pair(1, 0);  // x0 y0 | x2 y2, x1 y1 | x3 y3
+    const __m256d hi0 = pair(0, 1), hi1 = pair(1, 1);  // z0 r0 | z2 r2, z1 r1 | z3 r3
+    a = VD(_mm256_unpacklo_pd(lo0, lo1));
+    b = VD(_mm256_unpackhi_pd(lo0, lo1));
+    c = VD(_mm256_unpacklo_pd(hi0, hi1));
+    d = VD(_mm256_unpackhi_pd(hi0, hi1));
     return;
   }
 #endif
