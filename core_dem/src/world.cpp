@@ -132,6 +132,8 @@ void World::rebuild() {
   search_.find_pairs(bodies.pos, bodies.radius, skin_, pairs_, step_threads());
   if (!clumps.empty()) drop_clump_internal_pairs();
   contacts_.rebuild(pairs_, step_threads());
+  // (The contact kernel's per-slot moments, slot_torque_, are resized by the step that
+  // writes them, and only the slots it wrote are read.)
   owned_.valid = false;
   acc_force_.assign(n, Vec3{});
   acc_torque_.assign(n, Vec3{});
@@ -749,18 +751,19 @@ template <bool Bonds, class Emit>
   }
 }
 
-// The contact pass over the slots [c0, c1) whose j is below j_end (a slot with j >= j_end
-// crosses to a later owned range: cross_slots computes it). Block by block, first the slots
-// with something to compute (the pair touches, dist < ri + rj, or is bonded) are listed
-// (ascending), and any other slot whose outputs are not zero yet (it touched last step,
-// fn != 0, or its bond broke, broke != 0) gets them zeroed, its shear history with them;
-// then the listed slots go through slot_chunk, which hands each one's results to emit in
-// ascending slot order. Only the listed slots have anything to add to their bodies. (A
-// bonded slot leaves the list only by breaking, which zeroes its force in that step; fn
-// carries over rebuilds, so a slot that touched before one is still seen.)
+// The contact pass over slots [c0, c1): first the slots with something to compute (the
+// pair touches, dist < ri + rj, or is bonded) are listed in act (ascending; the count is
+// returned), and any other slot whose outputs are not zero yet (it touched last step, fn
+// != 0, or its bond broke, broke != 0) gets them zeroed, its shear history with them; then
+// the listed slots go through slot_chunk, which hands each one's results to emit in
+// ascending slot order. Only the listed slots have anything to add to their bodies. (A bonded slot leaves the list only by breaking, which zeroes its force in
+// that step; fn carries over rebuilds, so a slot that touched before one is still seen.)
+// listed[s] records whether slot s was listed (the owned step adds only listed crossing
+// slots, so nothing depends on what an unlisted slot's moments hold).
 template <bool Bonds, class Emit>
-inline void contact_slots(BallContacts& C, std::size_t c0, std::size_t c1, std::uint32_t j_end,
-                          const SlotCtx& x, long& bad, long& broken, Emit&& emit) {
+inline std::size_t contact_slots(BallContacts& C, std::size_t c0, std::size_t c1,
+                                 const SlotCtx& x, std::uint32_t* act, std::uint8_t* listed,
+                                 long& bad, long& broken, Emit&& emit) {
   // Both passes run block by block, so the second finds the slots' indices and the bodies'
   // records the first loaded still in cache, and the first prefetches the velocity records
   // the second will read for its listed slots. The listed slots stay ascending and each
@@ -769,10 +772,10 @@ inline void contact_slots(BallContacts& C, std::size_t c0, std::size_t c1, std::
   // step unblocked, 46.6 blocked, 40.4 blocked with the prefetch; 256-slot blocks 43.1,
   // 4,096 50.8; the prefetch alone 47.3. The 5k bench is unchanged.)
   constexpr std::size_t kSlotBlock = 1024;
-  std::uint32_t act[kSlotBlock];
+  std::size_t na = 0;
   for (std::size_t b0 = c0; b0 < c1; b0 += kSlotBlock) {
     const std::size_t b1 = std::min(b0 + kSlotBlock, c1);
-    std::size_t na = 0;
+    const std::size_t first = na;
     for (std::size_t c = b0; c < b1; c += kLanes) {
       const std::size_t m = std::min(kLanes, b1 - c);
       std::uint32_t ii[kLanes], jj[kLanes];
@@ -790,10 +793,10 @@ inline void contact_slots(BallContacts& C, std::size_t c0, std::size_t c1, std::
       const VM touch = dot(d, d) < rsum * rsum;
       for (std::size_t k = 0; k < m; ++k) {
         const std::size_t s = c + k;
-        if (jj[k] >= j_end) continue;
         bool bonded = false, broke = false;
         if constexpr (Bonds) bonded = C.bonded[s] != 0, broke = C.broke[s] != 0;
-        if (touch[k] || bonded) {
+        listed[s] = touch[k] || bonded;
+        if (listed[s]) {
           act[na++] = static_cast<std::uint32_t>(s);
           __builtin_prefetch(x.kv + 8 * static_cast<std::size_t>(jj[k]));
           __builtin_prefetch(x.kv + 8 * static_cast<std::size_t>(ii[k]));
@@ -805,48 +808,10 @@ inline void contact_slots(BallContacts& C, std::size_t c0, std::size_t c1, std::
         }
       }
     }
-    for (std::size_t k = 0; k < na; k += kLanes)
+    for (std::size_t k = first; k < na; k += kLanes)
       slot_chunk<Bonds>(C, act + k, std::min(kLanes, na - k), x, bad, broken, emit);
   }
-}
-
-// The crossing slots list[0, nl) (ascending), as contact_slots does them: the listed ones
-// computed into out[g] (listed[g] = 1), the others' outputs zeroed (listed[g] = 0).
-template <bool Bonds>
-inline void cross_slots(BallContacts& C, const std::uint32_t* list, std::size_t nl,
-                        const SlotCtx& x, CrossOut* out, std::uint8_t* listed, long& bad,
-                        long& broken) {
-  std::uint32_t act[kLanes], at[kLanes];
-  std::size_t na = 0;
-  auto run = [&] {
-    std::size_t q = 0;
-    slot_chunk<Bonds>(C, act, na, x, bad, broken,
-                      [&](std::uint32_t, std::uint32_t, std::uint32_t, const Vec3& f,
-                          const Vec3& t_i, const Vec3& t_j) { out[at[q++]] = {f, t_i, t_j}; });
-    na = 0;
-  };
-  for (std::size_t g = 0; g < nl; ++g) {
-    const std::uint32_t s = list[g];
-    const double* pi = x.kp + 4 * static_cast<std::size_t>(C.i[s]);
-    const double* pj = x.kp + 4 * static_cast<std::size_t>(C.j[s]);
-    const double dx = pj[0] - pi[0], dy = pj[1] - pi[1], dz = pj[2] - pi[2];
-    const double rsum = pi[3] + pj[3];
-    bool bonded = false, broke = false;
-    if constexpr (Bonds) bonded = C.bonded[s] != 0, broke = C.broke[s] != 0;
-    // The same test as contact_slots's lanes: |d|^2 as dot() sums it.
-    listed[g] = (dx * dx + dy * dy + dz * dz < rsum * rsum) || bonded;
-    if (listed[g]) {
-      act[na] = s;
-      at[na++] = static_cast<std::uint32_t>(g);
-      if (na == kLanes) run();
-    } else if (C.fn[s] != 0.0 || broke) {
-      C.shear[s] = Vec3{};
-      C.force[s] = Vec3{};
-      C.fn[s] = 0.0;
-      if constexpr (Bonds) C.broke[s] = 0;
-    }
-  }
-  if (na > 0) run();
+  return na;
 }
 
 // What the body pass reads and writes, gathered once per step.
@@ -1113,7 +1078,6 @@ template <bool Rotation, bool WithClumps, class One, class Walls>
 }  // namespace detail
 
 using detail::BodyCtx;
-using detail::CrossOut;
 using detail::SlotCtx;
 using detail::WallSink;
 
@@ -1216,10 +1180,12 @@ void World::ball_ball_forces() {
     for (std::size_t c = 0; c < nc; ++c) slot_force<Bonds>(C, c, x, bad, broken);
   } else {
     // The vectorised pass, each computed slot added onto its bodies as it comes, in slot
-    // order (each body's summation order).
+    // order (each body's summation order; on an overlap the sums are cleared below).
+    slot_active_.resize(nc);
+    slot_listed_.resize(nc);
     Vec3* acc_f = x.acc_f;
     Vec3* acc_t = x.acc_t;
-    contact_slots<Bonds>(C, 0, nc, std::numeric_limits<std::uint32_t>::max(), x, bad, broken,
+    contact_slots<Bonds>(C, 0, nc, x, slot_active_.data(), slot_listed_.data(), bad, broken,
                          [&](std::uint32_t, std::uint32_t i, std::uint32_t j, const Vec3& f,
                              const Vec3& t_i, const Vec3& t_j) {
                            acc_f[i] += f * -1.0;
@@ -1282,19 +1248,15 @@ void World::sum_wall_blocks() {
 
 // The owned multi-thread step. Thread t owns the bodies [body_begin[t], body_begin[t+1])
 // and the slots whose i it owns (a contiguous range: slots are sorted by i). A slot whose j
-// belongs to a later range "crosses". Each body sums its contact terms in slot order, as on
+// belongs to a later thread "crosses". Each body sums its contact terms in slot order, as on
 // one thread, so the result is bitwise that of one thread:
-//  1. each range computes its crossing slots, keeping their results (a slot's result does
-//     not depend on who computes it);
-//  2. (a barrier) each range adds the crossing slots that reach its bodies from earlier
-//     ranges (their slots precede all of its own), then computes its other slots and adds
-//     each one as it comes, with its own crossing slots' i sides added at their places in
-//     slot order;
-//  3. (a barrier; an overlap stops the step here, before anything moves) each range
-//     integrates its bodies, storing wall contacts per (body, wall);
-//  4. after the region the wall sums are formed in the fixed-block order of integrate().
-// Only the crossing slots' results are stored (a few per cent of the slots); the others go
-// from the kernel's registers onto their bodies.
+//  1. the contact kernel runs over equal slot chunks (independent of the ownership: a slot's
+//     result does not depend on who computes it), storing forces and moments;
+//  2. (one barrier; an overlap stops the step here, before anything moves) each thread adds
+//     the crossing slots that reach its bodies from earlier threads (their slots precede
+//     all of its own), then its own listed slots in order (a crossing one only on the i
+//     side), and integrates its bodies, storing wall contacts per (body, wall);
+//  3. after the region the wall sums are formed in the fixed-block order of integrate().
 template <bool Bonds, bool Rotation, bool WithClumps>
 void World::owned_step() {
   const int nt = owned_.threads;
@@ -1309,11 +1271,10 @@ void World::owned_step() {
   owned_.max_d2.assign(static_cast<std::size_t>(nt), 0.0);
   Vec3* acc_f = acc_force_.data();
   Vec3* acc_t = acc_torque_.data();
-  const std::size_t n_cross = owned_.cross.size();
-  owned_.cross_out.resize(n_cross);
-  owned_.cross_listed.resize(n_cross);
-  CrossOut* out = owned_.cross_out.data();
-  const std::uint8_t* listed = owned_.cross_listed.data();
+  slot_torque_.resize(2 * C.size());
+  slot_active_.resize(C.size());
+  slot_listed_.resize(C.size());
+  owned_.n_active.assign(static_cast<std::size_t>(nt), 0);
   // The team may be smaller than nt (a nested region, e.g. inside a parallel loop over tests,
   // gets one thread): each thread then takes ranges tid, tid + team, ...
 #pragma omp parallel num_threads(nt)
@@ -1321,56 +1282,30 @@ void World::owned_step() {
     const std::size_t tid = static_cast<std::size_t>(omp_get_thread_num());
     const std::size_t team = static_cast<std::size_t>(omp_get_num_threads());
     const std::size_t T = static_cast<std::size_t>(nt);
-    // 1. The range's crossing slots.
-    for (std::size_t t = tid; t < T; t += team) {
+    Vec3* tq = slot_torque_.data();
+    std::uint32_t* act = slot_active_.data();
+    // 1. The contact pass over slot chunks of their own (not the body ranges): each phase
+    //    is balanced by its measured time (rebalance_owned).
+    for (std::size_t k = tid; k < T; k += team) {
       const double t0 = omp_get_wtime();
-      const std::size_t g0 = owned_.cross_begin[t], g1 = owned_.cross_begin[t + 1];
-      cross_slots<Bonds>(C, owned_.cross.data() + g0, g1 - g0, sx, out + g0,
-                         owned_.cross_listed.data() + g0, owned_.bad_slot[t], owned_.broken[t]);
-      owned_.range_time[t] += omp_get_wtime() - t0;
+      long bad = none, broken = 0;
+      owned_.n_active[k] = contact_slots<Bonds>(
+          C, owned_.chunk_begin[k], owned_.chunk_begin[k + 1], sx, act + owned_.chunk_begin[k],
+          slot_listed_.data(), bad, broken,
+          [tq](std::uint32_t c, std::uint32_t, std::uint32_t, const Vec3&, const Vec3& t_i,
+               const Vec3& t_j) {
+            tq[2 * static_cast<std::size_t>(c)] = t_i;
+            tq[2 * static_cast<std::size_t>(c) + 1] = t_j;
+          });
+      owned_.bad_slot[k] = bad;
+      owned_.broken[k] = broken;
+      owned_.chunk_time[k] += omp_get_wtime() - t0;
     }
 #pragma omp barrier
-    // 2. The incoming crossing slots, then the range's own slots in slot order. Every write
-    //    is to the range's own bodies and slots.
-    for (std::size_t t = tid; t < T; t += team) {
-      const double t0 = omp_get_wtime();
-      // Only listed crossing slots: the others have nothing to add (and adding their zeros
-      // would leave the sums unchanged anyway, a sum starting at +0).
-      for (const std::uint32_t g : owned_.incoming[t]) {
-        if (listed[g] == 0) continue;
-        const std::uint32_t j = C.j[owned_.cross[g]];
-        acc_f[j] += out[g].f * 1.0;
-        acc_t[j] += out[g].t_j;
-      }
-      std::size_t g = owned_.cross_begin[t];
-      const std::size_t g_end = owned_.cross_begin[t + 1];
-      const std::uint32_t* cross = owned_.cross.data();
-      // The range's own crossing slots before slot c (all of them for c = nc), i sides.
-      auto own_cross_before = [&](std::size_t c) {
-        for (; g < g_end && cross[g] < c; ++g) {
-          if (listed[g] == 0) continue;
-          const std::uint32_t i = C.i[cross[g]];
-          acc_f[i] += out[g].f * -1.0;
-          acc_t[i] += out[g].t_i;
-        }
-      };
-      contact_slots<Bonds>(C, owned_.slot_begin[t], owned_.slot_begin[t + 1],
-                           static_cast<std::uint32_t>(owned_.body_begin[t + 1]), sx,
-                           owned_.bad_slot[t], owned_.broken[t],
-                           [&](std::uint32_t c, std::uint32_t i, std::uint32_t j, const Vec3& f,
-                               const Vec3& t_i, const Vec3& t_j) {
-                             own_cross_before(c);
-                             acc_f[i] += f * -1.0;
-                             acc_t[i] += t_i;
-                             acc_f[j] += f * 1.0;
-                             acc_t[j] += t_j;
-                           });
-      own_cross_before(C.size());
-      owned_.range_time[t] += omp_get_wtime() - t0;
-    }
-#pragma omp barrier
-    // 3. An overlap found above stops the step before anything moves; else each range
-    //    integrates its bodies.
+    // 2. Each range adds its incoming crossing slots, then its own listed slots in slot
+    //    order, and integrates its bodies. Every write is to the range's own bodies, so no
+    //    barrier is needed between the additions and the update; an overlap found in pass 1
+    //    stops the step before anything moves.
     long any_bad = none;
     for (long v : owned_.bad_slot) any_bad = std::min(any_bad, v);
     auto hit_sink = [&](std::size_t b) {  // where a wall-near body's wall contacts are kept
@@ -1383,6 +1318,35 @@ void World::owned_step() {
     if (any_bad == none) {
       for (std::size_t t = tid; t < T; t += team) {
         const double t0 = omp_get_wtime();
+        // Only listed crossing slots: the others have nothing to add (and adding their
+        // zeros would leave the sums unchanged anyway, a sum starting at +0).
+        for (const std::uint32_t slot : owned_.incoming[t]) {
+          if (slot_listed_[slot] == 0) continue;
+          const std::uint32_t j = C.j[slot];
+          acc_f[j] += C.force[slot] * 1.0;
+          acc_t[j] += tq[2 * static_cast<std::size_t>(slot) + 1];
+        }
+        const std::uint32_t b_end = static_cast<std::uint32_t>(owned_.body_begin[t + 1]);
+        const std::size_t s0 = owned_.slot_begin[t], s1 = owned_.slot_begin[t + 1];
+        // The range's listed slots, from the chunks that hold them (each list ascending).
+        for (std::size_t k = 0; k < T; ++k) {
+          const std::size_t c0 = owned_.chunk_begin[k], c1 = owned_.chunk_begin[k + 1];
+          if (c1 <= s0 || c0 >= s1) continue;
+          const std::uint32_t* first = act + c0;
+          const std::uint32_t* last = first + owned_.n_active[k];
+          if (c0 < s0) first = std::lower_bound(first, last, static_cast<std::uint32_t>(s0));
+          if (c1 > s1) last = std::lower_bound(first, last, static_cast<std::uint32_t>(s1));
+          for (const std::uint32_t* p = first; p != last; ++p) {
+            const std::uint32_t c = *p;
+            const std::uint32_t i = C.i[c], j = C.j[c];
+            acc_f[i] += C.force[c] * -1.0;
+            acc_t[i] += tq[2 * c];
+            if (j < b_end) {
+              acc_f[j] += C.force[c] * 1.0;
+              acc_t[j] += tq[2 * c + 1];
+            }
+          }
+        }
         double max_d2 = 0.0;
         long bad_b = none;
         const std::size_t be = owned_.body_begin[t + 1];
@@ -1462,10 +1426,12 @@ void World::build_owned(int nt) {
   const std::size_t T = static_cast<std::size_t>(nt);
   if (owned_.threads != nt || owned_.body_frac.size() != T + 1) {
     owned_.body_frac.assign(T + 1, 0.0);
+    owned_.chunk_frac.assign(T + 1, 0.0);
     for (std::size_t t = 0; t <= T; ++t)
-      owned_.body_frac[t] = static_cast<double>(t) / static_cast<double>(T);
+      owned_.body_frac[t] = owned_.chunk_frac[t] = static_cast<double>(t) / static_cast<double>(T);
   }
   owned_.threads = nt;
+  owned_.chunk_time.assign(T, 0.0);
   owned_.range_time.assign(T, 0.0);
   owned_.steps_timed = 0;
   partition_owned();
@@ -1481,30 +1447,25 @@ void World::partition_owned() {
   };
   owned_.body_begin.assign(T + 1, n);
   owned_.slot_begin.assign(T + 1, nc);
-  owned_.body_begin[0] = owned_.slot_begin[0] = 0;
+  owned_.chunk_begin.assign(T + 1, nc);
+  owned_.body_begin[0] = owned_.slot_begin[0] = owned_.chunk_begin[0] = 0;
   for (std::size_t t = 1; t < T; ++t) {
     owned_.body_begin[t] = std::max(owned_.body_begin[t - 1], cut(owned_.body_frac[t], n));
+    owned_.chunk_begin[t] = std::max(owned_.chunk_begin[t - 1], cut(owned_.chunk_frac[t], nc));
     const std::uint32_t b0 = static_cast<std::uint32_t>(owned_.body_begin[t]);
     owned_.slot_begin[t] = static_cast<std::size_t>(
         std::lower_bound(C.i.begin(), C.i.end(), b0) - C.i.begin());
   }
   owned_.incoming.assign(T, {});
-  owned_.cross.clear();
-  owned_.cross_begin.assign(T + 1, 0);
   std::vector<std::uint32_t> owner_of(n);
   for (std::size_t r = 0; r < T; ++r)
     for (std::size_t b = owned_.body_begin[r]; b < owned_.body_begin[r + 1]; ++b)
       owner_of[b] = static_cast<std::uint32_t>(r);
-  for (std::size_t r = 0; r < T; ++r) {
-    owned_.cross_begin[r] = owned_.cross.size();
+  for (std::size_t r = 0; r < T; ++r)
     for (std::size_t s = owned_.slot_begin[r]; s < owned_.slot_begin[r + 1]; ++s) {
       const std::uint32_t o = owner_of[C.j[s]];
-      if (o == r) continue;
-      owned_.incoming[o].push_back(static_cast<std::uint32_t>(owned_.cross.size()));
-      owned_.cross.push_back(static_cast<std::uint32_t>(s));
+      if (o != r) owned_.incoming[o].push_back(static_cast<std::uint32_t>(s));
     }
-  }
-  owned_.cross_begin[T] = owned_.cross.size();
   owned_.valid = true;
 }
 
@@ -1538,25 +1499,28 @@ bool balance_cuts(std::vector<double>& frac, const std::vector<double>& time) {
 
 }  // namespace
 
-// Every Owned::kBalanceEvery steps: the body ranges are moved toward equal measured times
-// per thread (a thread waiting at a barrier or at the region's end is time lost; the cause
-// may be the data or the core, e.g. a busy host's sibling thread).
+// Every Owned::kBalanceEvery steps: the body ranges and the contact chunks are moved toward
+// equal measured times per thread (a thread waiting at the barrier or at the region's end is
+// time lost; the cause may be the data or the core, e.g. a busy host's sibling thread).
 void World::rebalance_owned() {
-  bool moved;
+  bool a, b;
   if (settings.partition_shuffle_seed != 0) {
     // Cuts at random, sorted; a third of them on a range end (empty ranges).
     std::mt19937_64 rng(settings.partition_shuffle_seed + static_cast<unsigned>(step_));
     std::uniform_real_distribution<double> u(-0.5, 1.5);
-    std::vector<double>& f = owned_.body_frac;
-    for (std::size_t t = 1; t + 1 < f.size(); ++t) f[t] = std::clamp(u(rng), 0.0, 1.0);
-    std::sort(f.begin() + 1, f.end() - 1);
-    moved = true;
+    for (std::vector<double>* f : {&owned_.chunk_frac, &owned_.body_frac}) {
+      for (std::size_t t = 1; t + 1 < f->size(); ++t) (*f)[t] = std::clamp(u(rng), 0.0, 1.0);
+      std::sort(f->begin() + 1, f->end() - 1);
+    }
+    a = b = true;
   } else {
-    moved = balance_cuts(owned_.body_frac, owned_.range_time);
+    a = balance_cuts(owned_.chunk_frac, owned_.chunk_time);
+    b = balance_cuts(owned_.body_frac, owned_.range_time);
   }
+  std::fill(owned_.chunk_time.begin(), owned_.chunk_time.end(), 0.0);
   std::fill(owned_.range_time.begin(), owned_.range_time.end(), 0.0);
   owned_.steps_timed = 0;
-  if (moved) partition_owned();
+  if (a || b) partition_owned();
 }
 
 void World::update_walls() {

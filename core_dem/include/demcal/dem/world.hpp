@@ -86,11 +86,6 @@ struct WallHit {
 namespace detail {
 struct SlotCtx;
 struct BodyCtx;
-// What a crossing slot of the owned step hands to the ranges of its two bodies: its force
-// on j and its moments on i and j.
-struct CrossOut {
-  Vec3 f, t_i, t_j;
-};
 // Packed body records for the contact kernel (World::kin_pos_, kin_vel_).
 struct alignas(32) KinPos {
   double v[4];  // x, y, z, radius
@@ -208,6 +203,11 @@ class World {
   // One-thread steps: contact force and moment sums per body, added in slot order by the
   // contact loop and consumed (and zeroed) by the body pass.
   std::vector<Vec3> acc_force_, acc_torque_;
+  // The contact kernel's per-slot moments on i and on j, the slots of the step it computes
+  // (per owned range, from the range's first slot) and a byte per slot: computed this step.
+  std::vector<Vec3> slot_torque_;
+  std::vector<std::uint32_t> slot_active_;
+  std::vector<std::uint8_t> slot_listed_;
   // update_timestep's per-slot stiffness terms: translational, rotational on i and on j, and
   // whether the pair touches (or is bonded) rather than only being within the skin.
   struct SlotStiffness {
@@ -284,19 +284,14 @@ class World {
     bool valid = false;
     int threads = 0;
     std::vector<std::size_t> body_begin, slot_begin;
-    // The crossing slots, ascending (so range by range: range t's are
-    // [cross_begin[t], cross_begin[t + 1])), their results of this step and whether they
-    // were computed, and per range the crossing slots that reach it (indices into cross).
-    std::vector<std::uint32_t> cross;
-    std::vector<std::size_t> cross_begin;
-    std::vector<detail::CrossOut> cross_out;
-    std::vector<std::uint8_t> cross_listed;
+    std::vector<std::size_t> chunk_begin;  // the contact pass's slot chunks
     std::vector<std::vector<std::uint32_t>> incoming;  // ascending
-    std::vector<long> bad_slot, bad_body, broken;  // per range
+    std::vector<long> bad_slot, bad_body, broken;  // bad_slot, broken: per chunk
+    std::vector<std::size_t> n_active;  // listed slots per chunk
     std::vector<double> max_d2;
-    // The cuts as fractions of the bodies (kept over rebuilds), and the time each range took
-    // since the last rebalance.
-    std::vector<double> body_frac, range_time;
+    // The cuts as fractions of the bodies and of the slots (kept over rebuilds), and the
+    // time each chunk and each range took since the last rebalance.
+    std::vector<double> body_frac, chunk_frac, chunk_time, range_time;
     int steps_timed = 0;
   };
   Owned owned_;
