@@ -595,15 +595,14 @@ using namespace lanewise;
 // The contact kernel, kLanes slots at a time: slot_force's formulas written branch-free over
 // lanes (every arm computed and the lane's result selected), so the compiler vectorises
 // them. Lanes k < m take slots[k]; the spare lanes repeat slots[m - 1] and their results are
-// dropped. Outputs: the slot's state, and emit(c, i, j, f, t_i, t_j) per slot in lane
-// order with its force on j and its moments on i and j (the caller adds them onto the
-// bodies, or keeps them). Every slot a step computes goes through this code, so a slot's
-// bits do not depend on how the slots are split among threads, and they are slot_force's
-// (Assembly.VectorisedKernelMatchesTheScalarKernelBitwise).
-template <bool Bonds, class Emit>
+// dropped. Outputs: the slot's state and its moments on i and j in tq[2c], tq[2c + 1];
+// nothing is added to bodies here. Every slot a step computes goes through this code, so a
+// slot's bits do not depend on how the slots are split among threads, and they are
+// slot_force's (Assembly.VectorisedKernelMatchesTheScalarKernelBitwise).
+template <bool Bonds>
 [[gnu::always_inline]] inline void slot_chunk(BallContacts& C, const std::uint32_t* slots,
-                                              std::size_t m, const SlotCtx& x, long& bad,
-                                              long& broken, Emit&& emit) {
+                                              std::size_t m, const SlotCtx& x, Vec3* tq,
+                                              long& bad, long& broken) {
   std::uint32_t cc[kLanes], ii[kLanes], jj[kLanes];
   for (std::size_t k = 0; k < kLanes; ++k) {
     cc[k] = slots[k < m ? k : m - 1];
@@ -715,30 +714,23 @@ template <bool Bonds, class Emit>
   const V3 nxf = cross(n, f);
   const V3 t_i = nxf * (-ai) - moment_j, t_j = nxf * (-aj) + moment_j;
   const VD fn_out = select(in, fn_lin, zero);
-  Vec3 fs_r[kLanes], f_r[kLanes], ti_r[kLanes], tj_r[kLanes];
-  rows(fs, fs_r);
-  rows(f, f_r);
-  rows(t_i, ti_r);
-  rows(t_j, tj_r);
   for (std::size_t k = 0; k < m; ++k) {
     const std::size_t c = cc[k];
-    C.shear[c] = fs_r[k];
-    C.force[c] = f_r[k];
+    C.shear[c] = {fs.x[k], fs.y[k], fs.z[k]};
+    C.force[c] = {f.x[k], f.y[k], f.z[k]};
     C.fn[c] = fn_out[k];
-    emit(cc[k], ii[k], jj[k], f_r[k], ti_r[k], tj_r[k]);
+    tq[2 * c] = {t_i.x[k], t_i.y[k], t_i.z[k]};
+    tq[2 * c + 1] = {t_j.x[k], t_j.y[k], t_j.z[k]};
   }
   if constexpr (Bonds) {
-    Vec3 bfs_r[kLanes], bmb_r[kLanes];
-    rows(bfs, bfs_r);
-    rows(bmb, bmb_r);
     for (std::size_t k = 0; k < m; ++k) {
       const std::size_t c = cc[k];
       C.broke[c] = broke[k] ? 1 : 0;
       if (held[k]) {
         C.bond_fn[c] = bfn[k];
-        C.bond_fs[c] = bfs_r[k];
+        C.bond_fs[c] = {bfs.x[k], bfs.y[k], bfs.z[k]};
         C.bond_mt[c] = bmt[k];
-        C.bond_mb[c] = bmb_r[k];
+        C.bond_mb[c] = {bmb.x[k], bmb.y[k], bmb.z[k]};
       } else if (broke[k]) {
         C.clear_bond(c);
         ++broken;
@@ -755,15 +747,15 @@ template <bool Bonds, class Emit>
 // pair touches, dist < ri + rj, or is bonded) are listed in act (ascending; the count is
 // returned), and any other slot whose outputs are not zero yet (it touched last step, fn
 // != 0, or its bond broke, broke != 0) gets them zeroed, its shear history with them; then
-// the listed slots go through slot_chunk, which hands each one's results to emit in
-// ascending slot order. Only the listed slots have anything to add to their bodies. (A bonded slot leaves the list only by breaking, which zeroes its force in
+// the listed slots go through slot_chunk. Only the listed slots have anything to add to
+// their bodies. (A bonded slot leaves the list only by breaking, which zeroes its force in
 // that step; fn carries over rebuilds, so a slot that touched before one is still seen.)
 // listed[s] records whether slot s was listed (the owned step adds only listed crossing
 // slots, so nothing depends on what an unlisted slot's moments hold).
-template <bool Bonds, class Emit>
+template <bool Bonds>
 inline std::size_t contact_slots(BallContacts& C, std::size_t c0, std::size_t c1,
-                                 const SlotCtx& x, std::uint32_t* act, std::uint8_t* listed,
-                                 long& bad, long& broken, Emit&& emit) {
+                                 const SlotCtx& x, Vec3* tq, std::uint32_t* act,
+                                 std::uint8_t* listed, long& bad, long& broken) {
   // Both passes run block by block, so the second finds the slots' indices and the bodies'
   // records the first loaded still in cache, and the first prefetches the velocity records
   // the second will read for its listed slots. The listed slots stay ascending and each
@@ -805,11 +797,12 @@ inline std::size_t contact_slots(BallContacts& C, std::size_t c0, std::size_t c1
           C.force[s] = Vec3{};
           C.fn[s] = 0.0;
           if constexpr (Bonds) C.broke[s] = 0;
+          tq[2 * s] = tq[2 * s + 1] = Vec3{};
         }
       }
     }
     for (std::size_t k = first; k < na; k += kLanes)
-      slot_chunk<Bonds>(C, act + k, std::min(kLanes, na - k), x, bad, broken, emit);
+      slot_chunk<Bonds>(C, act + k, std::min(kLanes, na - k), x, tq, bad, broken);
   }
   return na;
 }
@@ -1179,20 +1172,23 @@ void World::ball_ball_forces() {
   if (settings.reference_kernel) {
     for (std::size_t c = 0; c < nc; ++c) slot_force<Bonds>(C, c, x, bad, broken);
   } else {
-    // The vectorised pass, each computed slot added onto its bodies as it comes, in slot
-    // order (each body's summation order; on an overlap the sums are cleared below).
+    // The vectorised pass, then the additions in slot order (each body's summation order).
+    slot_torque_.resize(2 * nc);
     slot_active_.resize(nc);
     slot_listed_.resize(nc);
-    Vec3* acc_f = x.acc_f;
-    Vec3* acc_t = x.acc_t;
-    contact_slots<Bonds>(C, 0, nc, x, slot_active_.data(), slot_listed_.data(), bad, broken,
-                         [&](std::uint32_t, std::uint32_t i, std::uint32_t j, const Vec3& f,
-                             const Vec3& t_i, const Vec3& t_j) {
-                           acc_f[i] += f * -1.0;
-                           acc_t[i] += t_i;
-                           acc_f[j] += f * 1.0;
-                           acc_t[j] += t_j;
-                         });
+    Vec3* tq = slot_torque_.data();
+    const std::size_t na = contact_slots<Bonds>(C, 0, nc, x, tq, slot_active_.data(),
+                                                slot_listed_.data(), bad, broken);
+    if (bad == std::numeric_limits<long>::max()) {
+      for (std::size_t a = 0; a < na; ++a) {
+        const std::uint32_t c = slot_active_[a];
+        const std::uint32_t i = C.i[c], j = C.j[c];
+        x.acc_f[i] += C.force[c] * -1.0;
+        x.acc_t[i] += tq[2 * c];
+        x.acc_f[j] += C.force[c] * 1.0;
+        x.acc_t[j] += tq[2 * c + 1];
+      }
+    }
   }
   bonds_broken_ += broken;
   if (bad != std::numeric_limits<long>::max()) {
@@ -1289,14 +1285,9 @@ void World::owned_step() {
     for (std::size_t k = tid; k < T; k += team) {
       const double t0 = omp_get_wtime();
       long bad = none, broken = 0;
-      owned_.n_active[k] = contact_slots<Bonds>(
-          C, owned_.chunk_begin[k], owned_.chunk_begin[k + 1], sx, act + owned_.chunk_begin[k],
-          slot_listed_.data(), bad, broken,
-          [tq](std::uint32_t c, std::uint32_t, std::uint32_t, const Vec3&, const Vec3& t_i,
-               const Vec3& t_j) {
-            tq[2 * static_cast<std::size_t>(c)] = t_i;
-            tq[2 * static_cast<std::size_t>(c) + 1] = t_j;
-          });
+      owned_.n_active[k] = contact_slots<Bonds>(C, owned_.chunk_begin[k], owned_.chunk_begin[k + 1],
+                                                sx, tq, act + owned_.chunk_begin[k],
+                                                slot_listed_.data(), bad, broken);
       owned_.bad_slot[k] = bad;
       owned_.broken[k] = broken;
       owned_.chunk_time[k] += omp_get_wtime() - t0;

@@ -78,29 +78,15 @@ template <class F>
   if constexpr (kLanes == 4) {
     // x, y of each element by a 128-bit load (elements 0 with 2, 1 with 3), then unpacks; z
     // element by element. (A 256-bit load would read past the last element.)
-    auto xy = [&](std::size_t k) { return _mm_loadu_pd(p + 3 * static_cast<std::size_t>(idx[k])); };
+    auto xy = [&](std::size_t k) {
+      return _mm_loadu_pd(p + 3 * static_cast<std::size_t>(idx[k]));
+    };
     const __m256d a = _mm256_insertf128_pd(_mm256_castpd128_pd256(xy(0)), xy(2), 1);
     const __m256d b = _mm256_insertf128_pd(_mm256_castpd128_pd256(xy(1)), xy(3), 1);
     return {VD(_mm256_unpacklo_pd(a, b)), VD(_mm256_unpackhi_pd(a, b)), gather(p + 2, idx, 3)};
   }
 #endif
   return {gather(p, idx, 3), gather(p + 1, idx, 3), gather(p + 2, idx, 3)};
-}
-// The lanes of a as kLanes Vec3 (stores only: the same values as lane by lane).
-[[gnu::always_inline]] inline void rows(const V3& a, Vec3* out) {
-#if defined(__AVX__)
-  if constexpr (kLanes == 4) {
-    const __m256d x = static_cast<__m256d>(a.x), y = static_cast<__m256d>(a.y);
-    const __m256d lo = _mm256_unpacklo_pd(x, y), hi = _mm256_unpackhi_pd(x, y);  // 0 2, 1 3
-    _mm_storeu_pd(&out[0].x, _mm256_castpd256_pd128(lo));
-    _mm_storeu_pd(&out[1].x, _mm256_castpd256_pd128(hi));
-    _mm_storeu_pd(&out[2].x, _mm256_extractf128_pd(lo, 1));
-    _mm_storeu_pd(&out[3].x, _mm256_extractf128_pd(hi, 1));
-    for (std::size_t k = 0; k < 4; ++k) out[k].z = a.z[k];
-    return;
-  }
-#endif
-  for (std::size_t k = 0; k < kLanes; ++k) out[k] = Vec3{a.x[k], a.y[k], a.z[k]};
 }
 
 // rotate_into_plane_d lane by lane, every arm computed (the exact formula only where a
