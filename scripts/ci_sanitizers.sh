@@ -20,9 +20,8 @@ SLOW+='bench_smoke|NOT_BUILT|TriaxialGolden|TriaxialServo|TriaxialSnapshots|Tria
 SLOW+='TriaxialProtocol.StopAfterPeak|'
 # The thread-count determinism test of the engine: 6.9 s in the release job, 528.5 s and
 # 553.0 s here in session 11's and 12's clean-clone CI (with OMP_WAIT_POLICY=passive too, so
-# not a spin-wait effect), the last test to finish. The owned
-# multi-thread step still runs here under the sanitizers in
-# Reorder.BitwiseIdenticalAtOneAndTwoThreadsAfterASort and the nested-region test.
+# not a spin-wait effect), the last test to finish. The owned multi-thread step still runs
+# here under the sanitizers on 2 threads in Reorder.BitwiseIdenticalAtOneAndTwoThreadsAfterASort.
 SLOW+='Assembly.BitwiseIdenticalAtOneAndTwoThreads$'
 start=$(date +%s)
 cmake --preset asan -DDEMCAL_BUILD_BENCH=OFF > /dev/null
