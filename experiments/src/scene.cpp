@@ -194,11 +194,20 @@ Scene parse_scene(const YAML::Node& document, const std::string& source_name,
     s.numerics.max_overlap_fraction =
         nu->number_or("max_overlap_fraction", 0.0, Range::closed(0.0, 1.0));
     s.numerics.density_scaling = nu->number_or("density_scaling", 1.0, Range::closed(1.0, 20.0));
+    s.numerics.generation_density_scaling = nu->number_or(
+        "generation_density_scaling", s.numerics.density_scaling, Range::closed(1.0, 20.0));
     s.numerics.resort_every = nu->integer_or("resort_every", 2000, Range::closed(0, 1e9));
     s.numerics.skin_fraction = nu->number_or("skin_fraction", 0.4, Range{0.0, 4.0, true, false});
     s.numerics.affine_rebuild = nu->boolean_or("affine_rebuild", true);
     if (s.numerics.density_scaling != 1.0 && s.specimen.gravel_aspect_ratio != 1.0)
       nu->diagnostics().error(nu->path_of("density_scaling"),
+                              "must be 1 with clump gravel (specimen.gravel_aspect_ratio " +
+                                  io::format_quantity(s.specimen.gravel_aspect_ratio,
+                                                      Dim::Dimensionless) +
+                                  "): density scaling does not support clumps");
+    if (nu->has("generation_density_scaling") &&
+        s.numerics.generation_density_scaling != 1.0 && s.specimen.gravel_aspect_ratio != 1.0)
+      nu->diagnostics().error(nu->path_of("generation_density_scaling"),
                               "must be 1 with clump gravel (specimen.gravel_aspect_ratio " +
                                   io::format_quantity(s.specimen.gravel_aspect_ratio,
                                                       Dim::Dimensionless) +

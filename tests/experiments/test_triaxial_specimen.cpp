@@ -224,6 +224,36 @@ TEST(TriaxialSpecimen, FileRoundTripIsBitwiseAndTheKeyIsChecked) {
   EXPECT_THROW(read_specimen_file(dir + "/demcal_no_such_specimen.h5", "k"), std::runtime_error);
 }
 
+// Reference: generation with the factor given directly. numerics.generation_density_scaling
+// is the factor the specimen is generated with and the one its key records; not given, it is
+// numerics.density_scaling. So a test can shear with another factor than its saved specimen
+// was made with: the specimen of (density 1, generation 2) is bit for bit that of (density 2),
+// not that of no scaling, and its key is the one a (density 2) scene looks for.
+TEST(TriaxialSpecimen, GenerationDensityScalingMakesAndKeysTheSpecimen) {
+  const Scene plain = testing::group_b();
+  const Scene scaled = testing::group_b({{"numerics.density_scaling", "2"}});
+  const Scene gen_only = testing::group_b({{"numerics.generation_density_scaling", "2"}});
+  const Scene test_only = testing::group_b({{"numerics.density_scaling", "8"},
+                                            {"numerics.generation_density_scaling", "2"}});
+  EXPECT_EQ(scaled.numerics.generation_density_scaling, 2.0);
+  EXPECT_EQ(gen_only.numerics.density_scaling, 1.0);
+  EXPECT_EQ(specimen_key(gen_only), specimen_key(scaled));
+  EXPECT_EQ(specimen_key(test_only), specimen_key(scaled));
+  EXPECT_NE(specimen_key(plain), specimen_key(scaled));
+  EXPECT_EQ(test_only.numerics.density_scaling, 8.0);
+
+  const auto a = testing::cached_specimen(scaled);
+  const auto b = generate_specimen(gen_only);
+  ASSERT_EQ(a->pos.size(), b->pos.size());
+  EXPECT_EQ(std::memcmp(a->pos.data(), b->pos.data(), a->pos.size() * sizeof(a->pos[0])), 0);
+  EXPECT_EQ(a->radius, b->radius);
+  EXPECT_EQ(a->steps, b->steps);
+  const auto p = testing::cached_specimen(plain);
+  ASSERT_EQ(p->pos.size(), a->pos.size());
+  EXPECT_NE(std::memcmp(p->pos.data(), a->pos.data(), p->pos.size() * sizeof(p->pos[0])), 0)
+      << "scaling the generation changed no position: the test cannot tell the factors apart";
+}
+
 // Reference: the specimen before sorting. morton_sort_specimen is a permutation of the
 // (position, radius) pairs into Morton order, sorting twice gives the first sort's order
 // bit for bit (so a file sorted by a generation is left as it is when read), and specimens

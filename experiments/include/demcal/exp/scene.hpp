@@ -110,6 +110,12 @@ struct Numerics {
   // was shorter (the small ones) get the inertial mass it needs; 1 is off. The shear rate
   // still comes from the real density. Its error is measured by the fidelity study.
   double density_scaling = 1.0;
+  // The density scaling the specimen is generated with (part of the specimen key, so a
+  // specimen saved with --save-specimen is found again only with the same value). Not given:
+  // density_scaling. Setting it lets a test shear with another factor than the one its saved
+  // specimen was made with (the test re-consolidates with its own), e.g. to measure the
+  // factor's error on one packing.
+  double generation_density_scaling = 1.0;
   // Steps between Morton re-sorts of the bodies while generation and tests run (exp::
   // BodyOrder; sphere scenes above WorldSettings::kSerialBelow balls only); 0 is off.
   long resort_every = 2000;
