@@ -592,17 +592,58 @@ template <bool Bonds>
 
 using namespace lanewise;
 
+// Lanes k < m of a kernel chunk added onto their bodies in lane (slot) order: the force on
+// i is -f, on j f, and the moments t_i, t_j; the order and operations of the stored path's
+// second pass (the same bits). Its own function under AddressSanitizer (see
+// DEMCAL_KERNEL_INLINE below): inlined into the kernel, the sanitizer compile of this file
+// was still in GCC's bitmap work when stopped after 4.5 minutes; as a call, 130 s.
+#if defined(__SANITIZE_ADDRESS__)
+[[gnu::noinline]]
+#else
+[[gnu::always_inline]] inline
+#endif
+void add_lanes(const SlotCtx& x, const std::uint32_t* ii, const std::uint32_t* jj,
+               std::size_t m, const V3& f, const V3& t_i, const V3& t_j) {
+  for (std::size_t k = 0; k < m; ++k) {
+    const Vec3 fk{f.x[k], f.y[k], f.z[k]};
+    x.acc_f[ii[k]] += fk * -1.0;
+    x.acc_t[ii[k]] += Vec3{t_i.x[k], t_i.y[k], t_i.z[k]};
+    x.acc_f[jj[k]] += fk * 1.0;
+    x.acc_t[jj[k]] += Vec3{t_j.x[k], t_j.y[k], t_j.z[k]};
+  }
+}
+
 // The contact kernel, kLanes slots at a time: slot_force's formulas written branch-free over
 // lanes (every arm computed and the lane's result selected), so the compiler vectorises
 // them. Lanes k < m take slots[k]; the spare lanes repeat slots[m - 1] and their results are
 // dropped. Outputs: the slot's state and its moments on i and j in tq[2c], tq[2c + 1];
-// nothing is added to bodies here. Every slot a step computes goes through this code, so a
+// nothing is added to bodies here unless fuse (below). Every slot a step computes goes through this code, so a
 // slot's bits do not depend on how the slots are split among threads, and they are
 // slot_force's (Assembly.VectorisedKernelMatchesTheScalarKernelBitwise).
+//
+// Under AddressSanitizer the kernel is its own function, not inlined into contact_slots: with
+// it inlined, GCC 12 at -O1 -fsanitize=address spends minutes in bitmap work over the stack
+// variables of the combined function (perf on cc1plus: bitmap_bit_p 54 %, bitmap_set_bit
+// 37 %): with the fused additions (below) in contact_slots, world.cpp's sanitizer compile
+// was stopped unfinished after 8.5 minutes, against 179 s before them. Inlining changes no
+// value (-ffp-contract=off), only the speed.
+#if defined(__SANITIZE_ADDRESS__)
+#define DEMCAL_KERNEL_INLINE [[gnu::noinline]]
+#else
+#define DEMCAL_KERNEL_INLINE [[gnu::always_inline]] inline
+#endif
+//
+// fuse (one thread only): the computed slots are also added onto their bodies (x.acc_f,
+// x.acc_t) here, lane by lane in slot order, from the values just computed, and their
+// moments are not stored (nothing reads them then). The chunks come in ascending slot
+// order, so every body gets the same additions in the same order as the stored path's
+// second pass had: the same bits. (An overlap found on the way leaves partial sums, which
+// the caller discards with the step.) A run-time flag, not a template parameter: two more
+// kernel instantiations made the sanitizer compile of this file 238 s against 130.
 template <bool Bonds>
-[[gnu::always_inline]] inline void slot_chunk(BallContacts& C, const std::uint32_t* slots,
-                                              std::size_t m, const SlotCtx& x, Vec3* tq,
-                                              long& bad, long& broken) {
+DEMCAL_KERNEL_INLINE void slot_chunk(BallContacts& C, const std::uint32_t* slots,
+                                     std::size_t m, const SlotCtx& x, Vec3* tq, long& bad,
+                                     long& broken, bool fuse) {
   std::uint32_t cc[kLanes], ii[kLanes], jj[kLanes];
   for (std::size_t k = 0; k < kLanes; ++k) {
     cc[k] = slots[k < m ? k : m - 1];
@@ -719,9 +760,12 @@ template <bool Bonds>
     C.shear[c] = {fs.x[k], fs.y[k], fs.z[k]};
     C.force[c] = {f.x[k], f.y[k], f.z[k]};
     C.fn[c] = fn_out[k];
-    tq[2 * c] = {t_i.x[k], t_i.y[k], t_i.z[k]};
-    tq[2 * c + 1] = {t_j.x[k], t_j.y[k], t_j.z[k]};
+    if (!fuse) {
+      tq[2 * c] = {t_i.x[k], t_i.y[k], t_i.z[k]};
+      tq[2 * c + 1] = {t_j.x[k], t_j.y[k], t_j.z[k]};
+    }
   }
+  if (fuse) add_lanes(x, ii, jj, m, f, t_i, t_j);
   if constexpr (Bonds) {
     for (std::size_t k = 0; k < m; ++k) {
       const std::size_t c = cc[k];
@@ -752,10 +796,11 @@ template <bool Bonds>
 // that step; fn carries over rebuilds, so a slot that touched before one is still seen.)
 // listed[s] records whether slot s was listed (the owned step adds only listed crossing
 // slots, so nothing depends on what an unlisted slot's moments hold).
+// fuse: slot_chunk adds the slots onto their bodies (one thread only).
 template <bool Bonds>
 inline std::size_t contact_slots(BallContacts& C, std::size_t c0, std::size_t c1,
                                  const SlotCtx& x, Vec3* tq, std::uint32_t* act,
-                                 std::uint8_t* listed, long& bad, long& broken) {
+                                 std::uint8_t* listed, long& bad, long& broken, bool fuse) {
   // Both passes run block by block, so the second finds the slots' indices and the bodies'
   // records the first loaded still in cache, and the first prefetches the velocity records
   // the second will read for its listed slots. The listed slots stay ascending and each
@@ -802,7 +847,7 @@ inline std::size_t contact_slots(BallContacts& C, std::size_t c0, std::size_t c1
       }
     }
     for (std::size_t k = first; k < na; k += kLanes)
-      slot_chunk<Bonds>(C, act + k, std::min(kLanes, na - k), x, tq, bad, broken);
+      slot_chunk<Bonds>(C, act + k, std::min(kLanes, na - k), x, tq, bad, broken, fuse);
   }
   return na;
 }
@@ -1172,23 +1217,14 @@ void World::ball_ball_forces() {
   if (settings.reference_kernel) {
     for (std::size_t c = 0; c < nc; ++c) slot_force<Bonds>(C, c, x, bad, broken);
   } else {
-    // The vectorised pass, then the additions in slot order (each body's summation order).
+    // The vectorised pass with the additions fused into the kernel, in slot order (each
+    // body's summation order).
     slot_torque_.resize(2 * nc);
     slot_active_.resize(nc);
     slot_listed_.resize(nc);
     Vec3* tq = slot_torque_.data();
-    const std::size_t na = contact_slots<Bonds>(C, 0, nc, x, tq, slot_active_.data(),
-                                                slot_listed_.data(), bad, broken);
-    if (bad == std::numeric_limits<long>::max()) {
-      for (std::size_t a = 0; a < na; ++a) {
-        const std::uint32_t c = slot_active_[a];
-        const std::uint32_t i = C.i[c], j = C.j[c];
-        x.acc_f[i] += C.force[c] * -1.0;
-        x.acc_t[i] += tq[2 * c];
-        x.acc_f[j] += C.force[c] * 1.0;
-        x.acc_t[j] += tq[2 * c + 1];
-      }
-    }
+    contact_slots<Bonds>(C, 0, nc, x, tq, slot_active_.data(), slot_listed_.data(), bad, broken,
+                         true);
   }
   bonds_broken_ += broken;
   if (bad != std::numeric_limits<long>::max()) {
@@ -1287,7 +1323,7 @@ void World::owned_step() {
       long bad = none, broken = 0;
       owned_.n_active[k] = contact_slots<Bonds>(C, owned_.chunk_begin[k], owned_.chunk_begin[k + 1],
                                                 sx, tq, act + owned_.chunk_begin[k],
-                                                slot_listed_.data(), bad, broken);
+                                                slot_listed_.data(), bad, broken, false);
       owned_.bad_slot[k] = bad;
       owned_.broken[k] = broken;
       owned_.chunk_time[k] += omp_get_wtime() - t0;
