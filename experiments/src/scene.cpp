@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <numbers>
+#include <utility>
 
 #include "demcal/exp/contact_law_config.hpp"
 #include "demcal/io/config_node.hpp"
@@ -199,19 +200,19 @@ Scene parse_scene(const YAML::Node& document, const std::string& source_name,
     s.numerics.resort_every = nu->integer_or("resort_every", 2000, Range::closed(0, 1e9));
     s.numerics.skin_fraction = nu->number_or("skin_fraction", 0.4, Range{0.0, 4.0, true, false});
     s.numerics.affine_rebuild = nu->boolean_or("affine_rebuild", true);
-    if (s.numerics.density_scaling != 1.0 && s.specimen.gravel_aspect_ratio != 1.0)
-      nu->diagnostics().error(nu->path_of("density_scaling"),
-                              "must be 1 with clump gravel (specimen.gravel_aspect_ratio " +
-                                  io::format_quantity(s.specimen.gravel_aspect_ratio,
-                                                      Dim::Dimensionless) +
-                                  "): density scaling does not support clumps");
-    if (nu->has("generation_density_scaling") &&
-        s.numerics.generation_density_scaling != 1.0 && s.specimen.gravel_aspect_ratio != 1.0)
-      nu->diagnostics().error(nu->path_of("generation_density_scaling"),
-                              "must be 1 with clump gravel (specimen.gravel_aspect_ratio " +
-                                  io::format_quantity(s.specimen.gravel_aspect_ratio,
-                                                      Dim::Dimensionless) +
-                                  "): density scaling does not support clumps");
+    // The engine does not scale clumps: either factor is refused with clump gravel (the
+    // generation's only where it is given; otherwise it is density_scaling's).
+    const std::pair<const char*, double> factors[] = {
+        {"density_scaling", s.numerics.density_scaling},
+        {"generation_density_scaling",
+         nu->has("generation_density_scaling") ? s.numerics.generation_density_scaling : 1.0}};
+    for (const auto& [key, factor] : factors)
+      if (factor != 1.0 && s.specimen.gravel_aspect_ratio != 1.0)
+        nu->diagnostics().error(nu->path_of(key),
+                                "must be 1 with clump gravel (specimen.gravel_aspect_ratio " +
+                                    io::format_quantity(s.specimen.gravel_aspect_ratio,
+                                                        Dim::Dimensionless) +
+                                    "): density scaling does not support clumps");
   }
   root.finish();
 

@@ -131,27 +131,27 @@ TEST(SceneValidation, EveryProblemAtOnceWithPathValueAndRange) {
 // time rather than in every job's generation.
 TEST(SceneValidation, DensityScalingWithClumpGravelIsRefused) {
   YAML::Node doc = group_b();
+  // The one problem the scene has (a failure if it has another count).
+  const auto only_problem = [&] {
+    const auto p = scene_problems(doc);
+    EXPECT_EQ(p.size(), 1u) << joined(p);
+    return p.empty() ? std::string() : p[0];
+  };
   doc["specimen"]["gravel_aspect_ratio"] = "1.5";
   doc["numerics"]["density_scaling"] = "2";
-  const auto p = scene_problems(doc);
-  ASSERT_EQ(p.size(), 1u) << joined(p);
-  EXPECT_EQ(p[0],
+  EXPECT_EQ(only_problem(),
             "numerics.density_scaling: must be 1 with clump gravel (specimen.gravel_aspect_ratio "
             "1.5): density scaling does not support clumps");
   doc["numerics"]["density_scaling"] = "1";
   EXPECT_TRUE(scene_problems(doc).empty()) << joined(scene_problems(doc));
   // The generation's own factor is checked the same way, and for its range.
   doc["numerics"]["generation_density_scaling"] = "3";
-  const auto q = scene_problems(doc);
-  ASSERT_EQ(q.size(), 1u) << joined(q);
-  EXPECT_EQ(q[0],
+  EXPECT_EQ(only_problem(),
             "numerics.generation_density_scaling: must be 1 with clump gravel "
             "(specimen.gravel_aspect_ratio 1.5): density scaling does not support clumps");
   doc["specimen"]["gravel_aspect_ratio"] = "1.0";
   doc["numerics"]["generation_density_scaling"] = "25";
-  const auto r = scene_problems(doc);
-  ASSERT_EQ(r.size(), 1u) << joined(r);
-  EXPECT_EQ(r[0], "numerics.generation_density_scaling: must be in [1, 20], got 25");
+  EXPECT_EQ(only_problem(), "numerics.generation_density_scaling: must be in [1, 20], got 25");
 }
 
 TEST(SceneValidation, RelationsAndUnknownKeys) {
