@@ -2,7 +2,8 @@
 # The CI's sanitizer job (issue 9): builds the unit tests with the `asan` preset (ASan + UBSan)
 # and runs them once more: 161 tests. At -O1 -g1, from a clean clone: 327 s to build and 65 s
 # to test in session 9; 668 s and 715 s in session 12's run on a slower host, 553 s of the
-# tests' time in the one test now left out below (it finished last).
+# tests' time in the one test now left out below (it finished last); 606 s and 373 s in
+# session 13's (the contact kernel is a call under ASan, see world.cpp).
 # Long DEM and calibration tests are left out (SLOW below): the sanitizers look for memory and
 # undefined-behaviour errors, which the short tests reach in the same code. Any report fails
 # the job (halt_on_error).
