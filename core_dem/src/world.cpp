@@ -944,7 +944,11 @@ template <bool Hits>
     const double fs2 = norm2(fs);
     bool sliding = false;
     if (fs2 > fs_max * fs_max) {
-      fs = fs2 > 0.0 ? fs * (fs_max / std::sqrt(fs2)) : Vec3{};
+      // A frictionless wall (fs_max = 0) skips the root and the division: fs_max / |fs| is
+      // then fs_max itself (a zero of its sign) for any fs2 > 0, an infinite one too, so
+      // fs * fs_max gives the same bits. (It was the hottest instruction of the wall
+      // contacts, which took 12-13 % of the 5k bench's time: reports/bench/profile.md.)
+      fs = fs2 > 0.0 ? (fs_max == 0.0 ? fs * fs_max : fs * (fs_max / std::sqrt(fs2))) : Vec3{};
       sliding = true;
     }
     x.wall_shear[b * nw + k] = fs;
