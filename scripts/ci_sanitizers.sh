@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The CI's sanitizer job (issue 9): builds the unit tests with the `asan` preset (ASan + UBSan)
-# and runs them once more: 161 tests. At -O1 -g1, from a clean clone: 327 s to build and 65 s
+# and runs them once more: 160 tests. At -O1 -g1, from a clean clone: 327 s to build and 65 s
 # to test in session 9; 668 s and 715 s in session 12's run on a slower host, 553 s of the
 # tests' time in the one test now left out below (it finished last); 606 s and 373 s in
 # session 13's (the contact kernel is a call under ASan, see world.cpp).
@@ -23,7 +23,15 @@ SLOW+='TriaxialProtocol.StopAfterPeak|'
 # 553.0 s here in session 11's and 12's clean-clone CI (with OMP_WAIT_POLICY=passive too, so
 # not a spin-wait effect), the last test to finish. The owned multi-thread step still runs
 # here under the sanitizers on 2 threads in Reorder.BitwiseIdenticalAtOneAndTwoThreadsAfterASort.
-SLOW+='Assembly.BitwiseIdenticalAtOneAndTwoThreads$'
+SLOW+='Assembly.BitwiseIdenticalAtOneAndTwoThreads$|'
+# The energy-conservation test: 120,000 steps of 300 balls, 5.6 s in the release job and
+# 323.6 s here in session 13's clean-clone CI (87 % of this job's test time, the critical path
+# of its two-at-a-time run; perf: 69 % in the contact kernel, which is a call at -O1 here).
+# It adds no code path to what runs here: the one-thread step with servo walls and local
+# damping runs in Assembly.ServoWallReachesAndHoldsTargetStress, and energies() in the energy
+# guard every 100 steps of every stepping test.
+# It still runs in the release job.
+SLOW+='Assembly.FrictionlessUndampedConservesEnergy$'
 start=$(date +%s)
 cmake --preset asan -DDEMCAL_BUILD_BENCH=OFF > /dev/null
 cmake --build --preset asan --target "${TARGETS[@]}"
