@@ -60,6 +60,9 @@ MPIRUN="mpirun --allow-run-as-root --bind-to core --oversubscribe"
   echo "date_utc $(date -u +%FT%TZ)"
   echo "host $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //') x $(nproc)"
   echo "dem_bench $("$DEM_BENCH" --help >/dev/null 2>&1 && "$DEM_BENCH" --quick --pack "$root/bench/data/pack5k.txt" --models linear --threads 1 2>/dev/null | head -1)"
+  # The version line above is the revision CMake configured with; the tree and the binary's
+  # build time, as they are now, say which code the binary was built from.
+  echo "source_tree $(git -C "$root" rev-parse --short HEAD 2>/dev/null)$(git -C "$root" diff --quiet HEAD 2>/dev/null || echo +dirty) dem_bench_built $(date -u -r "$DEM_BENCH" +%FT%TZ)"
   command -v lmp >/dev/null && echo "lammps $(dpkg-query -W -f='${Version}' lammps 2>/dev/null)"
   command -v liggghts >/dev/null && echo "liggghts $(dpkg-query -W -f='${Version}' liggghts 2>/dev/null)"
   echo "command $cmdline"
