@@ -3,7 +3,8 @@
 # and runs them once more: 160 tests. At -O1 -g1, from a clean clone: 327 s to build and 65 s
 # to test in session 9; 668 s and 715 s in session 12's run on a slower host, 553 s of the
 # tests' time in the one test now left out below (it finished last); 606 s and 373 s in
-# session 13's (the contact kernel is a call under ASan, see world.cpp).
+# session 13's (the contact kernel is a call under ASan, see world.cpp); 471 s and 247 s in
+# session 14's, with the energy-conservation test left out (below).
 # Long DEM and calibration tests are left out (SLOW below): the sanitizers look for memory and
 # undefined-behaviour errors, which the short tests reach in the same code. Any report fails
 # the job (halt_on_error).
