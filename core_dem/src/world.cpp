@@ -796,7 +796,8 @@ DEMCAL_KERNEL_INLINE void slot_chunk(BallContacts& C, const std::uint32_t* slots
 // that step; fn carries over rebuilds, so a slot that touched before one is still seen.)
 // listed[s] records whether slot s was listed (the owned step adds only listed crossing
 // slots, so nothing depends on what an unlisted slot's moments hold).
-// fuse: slot_chunk adds the slots onto their bodies (one thread only).
+// fuse: slot_chunk adds the slots onto their bodies (one thread only); tq is then unused
+// (null from ball_ball_forces).
 template <bool Bonds>
 inline std::size_t contact_slots(BallContacts& C, std::size_t c0, std::size_t c1,
                                  const SlotCtx& x, Vec3* tq, std::uint32_t* act,
@@ -842,7 +843,6 @@ inline std::size_t contact_slots(BallContacts& C, std::size_t c0, std::size_t c1
           C.force[s] = Vec3{};
           C.fn[s] = 0.0;
           if constexpr (Bonds) C.broke[s] = 0;
-          tq[2 * s] = tq[2 * s + 1] = Vec3{};
         }
       }
     }
@@ -1222,13 +1222,11 @@ void World::ball_ball_forces() {
     for (std::size_t c = 0; c < nc; ++c) slot_force<Bonds>(C, c, x, bad, broken);
   } else {
     // The vectorised pass with the additions fused into the kernel, in slot order (each
-    // body's summation order).
-    slot_torque_.resize(2 * nc);
+    // body's summation order); no moments are stored (tq is not used).
     slot_active_.resize(nc);
     slot_listed_.resize(nc);
-    Vec3* tq = slot_torque_.data();
-    contact_slots<Bonds>(C, 0, nc, x, tq, slot_active_.data(), slot_listed_.data(), bad, broken,
-                         true);
+    contact_slots<Bonds>(C, 0, nc, x, nullptr, slot_active_.data(), slot_listed_.data(), bad,
+                         broken, true);
   }
   bonds_broken_ += broken;
   if (bad != std::numeric_limits<long>::max()) {
