@@ -5,7 +5,10 @@
 set -euo pipefail
 # clang, libclang-rt-14-dev (libFuzzer, ASan/UBSan runtimes) and libomp-dev (OpenMP for clang)
 # build the fuzz target (fuzz/, the `fuzz` preset) that .ci/run runs briefly.
-pkgs=(build-essential cmake git pkg-config libeigen3-dev libceres-dev libnlopt-cxx-dev libhdf5-dev
+# ninja-build is the presets' generator: it compiles a target's files while the libraries it
+# links are still building, where Make waits for them (the sanitizer build, clean clone, 2 cores:
+# 800 s with Make, 575 s with Ninja, session 15).
+pkgs=(build-essential cmake ninja-build git pkg-config libeigen3-dev libceres-dev libnlopt-cxx-dev libhdf5-dev
       libyaml-cpp-dev libgtest-dev libgmock-dev libbenchmark-dev
       python3 python3-matplotlib python3-h5py python3-yaml chromium openmpi-bin libopenmpi-dev
       clang libclang-rt-14-dev libomp-dev)

@@ -594,15 +594,8 @@ using namespace lanewise;
 
 // Lanes k < m of a kernel chunk added onto their bodies in lane (slot) order: the force on
 // i is -f, on j f, and the moments t_i, t_j; the order and operations of the stored path's
-// second pass (the same bits). Its own function under AddressSanitizer (see
-// DEMCAL_KERNEL_INLINE below): inlined into the kernel, the sanitizer compile of this file
-// was still in GCC's bitmap work when stopped after 4.5 minutes; as a call, 130 s.
-#if defined(__SANITIZE_ADDRESS__)
-[[gnu::noinline]]
-#else
-[[gnu::always_inline]] inline
-#endif
-void add_lanes(const SlotCtx& x, const std::uint32_t* ii, const std::uint32_t* jj,
+// second pass (the same bits).
+[[gnu::always_inline]] inline void add_lanes(const SlotCtx& x, const std::uint32_t* ii, const std::uint32_t* jj,
                std::size_t m, const V3& f, const V3& t_i, const V3& t_j) {
   for (std::size_t k = 0; k < m; ++k) {
     const Vec3 fk{f.x[k], f.y[k], f.z[k]};
@@ -621,17 +614,12 @@ void add_lanes(const SlotCtx& x, const std::uint32_t* ii, const std::uint32_t* j
 // slot's bits do not depend on how the slots are split among threads, and they are
 // slot_force's (Assembly.VectorisedKernelMatchesTheScalarKernelBitwise).
 //
-// Under AddressSanitizer the kernel is its own function, not inlined into contact_slots: with
-// it inlined, GCC 12 at -O1 -fsanitize=address spends minutes in bitmap work over the stack
-// variables of the combined function (perf on cc1plus: bitmap_bit_p 54 %, bitmap_set_bit
-// 37 %): with the fused additions (below) in contact_slots, world.cpp's sanitizer compile
-// was stopped unfinished after 8.5 minutes, against 179 s before them. Inlining changes no
-// value (-ffp-contract=off), only the speed.
-#if defined(__SANITIZE_ADDRESS__)
-#define DEMCAL_KERNEL_INLINE [[gnu::noinline]]
-#else
-#define DEMCAL_KERNEL_INLINE [[gnu::always_inline]] inline
-#endif
+// The kernel is inlined into contact_slots in every build. Under the sanitizers this file is
+// compiled without ASan's use-after-scope check (core_dem/CMakeLists.txt): with that check,
+// GCC 12 at -O1 spends minutes in bitmap work over the stack variables of the combined
+// function (perf on cc1plus: bitmap_bit_p 54 %, bitmap_set_bit 37 %), which sessions 11-14
+// avoided by keeping the kernel out of line there, at 3-6x the sanitizer tests' run time.
+// Inlining changes no value (-ffp-contract=off), only the speed.
 //
 // fuse (one thread only): the computed slots are also added onto their bodies (x.acc_f,
 // x.acc_t) here, lane by lane in slot order, from the values just computed, and their
@@ -641,9 +629,9 @@ void add_lanes(const SlotCtx& x, const std::uint32_t* ii, const std::uint32_t* j
 // the caller discards with the step.) A run-time flag, not a template parameter: two more
 // kernel instantiations made the sanitizer compile of this file 238 s against 130.
 template <bool Bonds>
-DEMCAL_KERNEL_INLINE void slot_chunk(BallContacts& C, const std::uint32_t* slots,
-                                     std::size_t m, const SlotCtx& x, Vec3* tq, long& bad,
-                                     long& broken, bool fuse) {
+[[gnu::always_inline]] inline void slot_chunk(BallContacts& C, const std::uint32_t* slots,
+                                              std::size_t m, const SlotCtx& x, Vec3* tq,
+                                              long& bad, long& broken, bool fuse) {
   std::uint32_t cc[kLanes], ii[kLanes], jj[kLanes];
   for (std::size_t k = 0; k < kLanes; ++k) {
     cc[k] = slots[k < m ? k : m - 1];
