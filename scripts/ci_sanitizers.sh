@@ -3,9 +3,9 @@
 # and runs them once more: 174 tests. At -O1 -g1, from a clean clone, 2 cores: 327 s to build
 # and 65 s to test in session 9; 471-723 s and 229-373 s in sessions 12-14, with the contact
 # kernel out of line under ASan and the two longest tests left out. Session 15 (Ninja, and
-# world.cpp without use-after-scope, so the kernel is inlined: core_dem/CMakeLists.txt): the
-# build about 480 s; the tests 90 s without those two (51 + 67 s) and the shorter triaxial
-# tests (about 120 s of test time), below.
+# world.cpp without use-after-scope, so the kernel is inlined: core_dem/CMakeLists.txt):
+# 403 s to build and 139 s to test in its clean-clone CI, with the two tests back (51 and
+# 67 s) and the shorter triaxial tests (about 120 s of test time), below.
 # Long DEM and calibration tests are left out (SLOW below): the sanitizers look for memory and
 # undefined-behaviour errors, which the short tests reach in the same code. Any report fails
 # the job (halt_on_error).

@@ -595,8 +595,9 @@ using namespace lanewise;
 // Lanes k < m of a kernel chunk added onto their bodies in lane (slot) order: the force on
 // i is -f, on j f, and the moments t_i, t_j; the order and operations of the stored path's
 // second pass (the same bits).
-[[gnu::always_inline]] inline void add_lanes(const SlotCtx& x, const std::uint32_t* ii, const std::uint32_t* jj,
-               std::size_t m, const V3& f, const V3& t_i, const V3& t_j) {
+[[gnu::always_inline]] inline void add_lanes(const SlotCtx& x, const std::uint32_t* ii,
+                                             const std::uint32_t* jj, std::size_t m, const V3& f,
+                                             const V3& t_i, const V3& t_j) {
   for (std::size_t k = 0; k < m; ++k) {
     const Vec3 fk{f.x[k], f.y[k], f.z[k]};
     x.acc_f[ii[k]] += fk * -1.0;
