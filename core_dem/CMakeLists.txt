@@ -26,6 +26,6 @@ set_source_files_properties(src/world.cpp PROPERTIES COMPILE_OPTIONS -ffp-contra
 # 36 and 21 s after). The kernel's stack temporaries are SIMD values of one call, never
 # referenced outside their scope.
 if(DEMCAL_SANITIZE)
-  set_source_files_properties(src/world.cpp PROPERTIES COMPILE_OPTIONS
-                              "-ffp-contract=off;-fno-sanitize-address-use-after-scope")
+  set_property(SOURCE src/world.cpp APPEND PROPERTY COMPILE_OPTIONS
+               -fno-sanitize-address-use-after-scope)
 endif()

@@ -628,7 +628,8 @@ using namespace lanewise;
 // order, so every body gets the same additions in the same order as the stored path's
 // second pass had: the same bits. (An overlap found on the way leaves partial sums, which
 // the caller discards with the step.) A run-time flag, not a template parameter: two more
-// kernel instantiations made the sanitizer compile of this file 238 s against 130.
+// kernel instantiations made the sanitizer compile of this file 238 s against 130 (session 13,
+// with the kernel then out of line there).
 template <bool Bonds>
 [[gnu::always_inline]] inline void slot_chunk(BallContacts& C, const std::uint32_t* slots,
                                               std::size_t m, const SlotCtx& x, Vec3* tq,
