@@ -74,7 +74,7 @@ template <class F>
 }
 [[gnu::always_inline]] inline V3 gather3(const Vec3* v, const std::uint32_t* idx) {
   const double* p = &v[0].x;
-#if defined(__AVX__)
+#if defined(__AVX__) && !defined(__AVX512F__)  // 4 lanes only (AVX-512 has 8)
   if constexpr (kLanes == 4) {
     // x, y of each element by a 128-bit load (elements 0 with 2, 1 with 3), then unpacks; z
     // element by element. (A 256-bit load would read past the last element.)
@@ -121,6 +121,9 @@ template <class F>
 // loads and four unpacks instead of 16 (callgrind, `high`, 1 thread: the bonded contact
 // pass 1,202.5 M -> 1,138.8 M instructions); otherwise element by element. Loads only: the
 // same values either way.
+// Each form is chosen by the preprocessor, not by `if constexpr` alone: outside a template
+// both arms of an `if constexpr` are compiled, and the 4-lane form does not compile for 8
+// lanes (sessions 12-15 built on AVX2 hosts only; session 16's AVX-512 host failed).
 [[gnu::always_inline]] inline void gather4(const double* base, const std::uint32_t* idx,
                                            std::size_t stride, VD& a, VD& b, VD& c, VD& d) {
 #if defined(__AVX512F__)
@@ -144,7 +147,7 @@ template <class F>
     return;
   }
 #endif
-#if defined(__AVX__)
+#if defined(__AVX__) && !defined(__AVX512F__)  // 4 lanes (8 with AVX-512, above)
   if constexpr (kLanes == 4) {
     // Each record's halves (x, y) and (z, r) by 128-bit loads, two records per register
     // (0 with 2, 1 with 3), then one unpack per output.
