@@ -12,6 +12,7 @@
 #include <stdexcept>
 
 #include "demcal/exp/contact_law_config.hpp"
+#include "demcal/exp/scene.hpp"
 #include "demcal/io/config_node.hpp"
 
 namespace demcal::exp {
@@ -229,7 +230,8 @@ DemScene parse_dem_scene(const YAML::Node& document, const std::string& source_n
   // Numerics: dynamics by default (no local damping), unlike the quasi-static protocols.
   if (const auto nu = root.optional_child("numerics")) {
     s.settings.local_damping = nu->number_or("local_damping", 0.0, Range::closed(0.0, 0.99));
-    s.settings.dt_safety = nu->number_or("timestep_safety", 0.8, Range{0.0, 1.0, true, false});
+    s.settings.dt_safety =
+        nu->number_or("timestep_safety", 0.8, Range{0.0, kMaxTimestepSafety, true, false});
     s.settings.fixed_dt = nu->quantity_or("fixed_dt", Dim::Time, 0.0, Range::non_negative());
     s.settings.rotation = nu->boolean_or("rotation", true);
     s.settings.skin = nu->quantity_or("skin", Dim::Length, 0.0, Range::non_negative());

@@ -189,7 +189,10 @@ Scene parse_scene(const YAML::Node& document, const std::string& source_name,
   if (auto nu = root.optional_child("numerics")) {
     s.numerics.local_damping = nu->number_or("local_damping", 0.7, Range::closed(0.0, 0.99));
     s.numerics.timestep_safety =
-        nu->number_or("timestep_safety", 0.8, Range{0.0, 1.0, true, false});
+        nu->number_or("timestep_safety", 0.8, Range{0.0, kMaxTimestepSafety, true, false});
+    s.numerics.generation_timestep_safety =
+        nu->number_or("generation_timestep_safety", s.numerics.timestep_safety,
+                      Range{0.0, kMaxTimestepSafety, true, false});
     s.numerics.seed = nu->integer_or("seed", 1, Range::non_negative());
     s.numerics.threads = static_cast<int>(nu->integer_or("threads", 0, Range::closed(0, 1024)));
     s.numerics.max_overlap_fraction =

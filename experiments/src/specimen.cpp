@@ -148,7 +148,8 @@ std::string specimen_key(const Scene& s) {
   k.precision(17);
   k << s.specimen.grading.name << "|" << s.specimen.fidelity.name << "|" << s.specimen.porosity
     << "|" << s.specimen.generation_friction << "|" << s.specimen.generation_modulus << "|"
-    << s.materials.density << "|" << s.numerics.seed << "|" << s.numerics.timestep_safety;
+    << s.materials.density << "|" << s.numerics.seed << "|"
+    << s.numerics.generation_timestep_safety;
   if (s.specimen.gravel_aspect_ratio != 1.0) k << "|ar" << s.specimen.gravel_aspect_ratio;
   if (s.numerics.generation_density_scaling != 1.0)
     k << "|ds" << s.numerics.generation_density_scaling;
@@ -171,7 +172,7 @@ std::shared_ptr<const Specimen> generate_specimen(const Scene& scene,
   dem::World w;
   w.stage = "generation";
   w.settings.local_damping = 0.7;
-  w.settings.dt_safety = scene.numerics.timestep_safety;
+  w.settings.dt_safety = scene.numerics.generation_timestep_safety;
   w.settings.density_scaling_factor = scene.numerics.generation_density_scaling;
   w.settings.threads = scene.numerics.threads;  // as the test's world (0: OpenMP's count)
   w.settings.skin_fraction = scene.numerics.skin_fraction;

@@ -78,7 +78,7 @@ TEST(FidelityStudy, BadFieldsAreNamedByTheirPath) {
   - label: reference
     reference: true
   - level: ci
-    set: {numerics.timestep_safety: "1.2"}
+    set: {numerics.timestep_safety: "1.6"}
   - label: typo
     level: ci
     set: {protocol.inertial_numbr: "5e-3"}
@@ -89,7 +89,7 @@ TEST(FidelityStudy, BadFieldsAreNamedByTheirPath) {
     level: medium
     colour: red
 )"));
-  EXPECT_NE(m.find("settings[1].set.numerics.timestep_safety: must be in (0, 1], got 1.2"),
+  EXPECT_NE(m.find("settings[1].set.numerics.timestep_safety: must be in (0, 1.5], got 1.6"),
             std::string::npos)
       << m;
   EXPECT_NE(m.find("settings[2].set.protocol.inertial_numbr: unknown key"), std::string::npos) << m;

@@ -11,6 +11,7 @@
 
 #include "demcal/exp/dem_scene.hpp"
 #include "demcal/exp/scene.hpp"
+#include "demcal/exp/triaxial.hpp"
 #include "demcal/io/diagnostics.hpp"
 
 using namespace demcal;
@@ -99,7 +100,7 @@ TEST(SceneValidation, EveryProblemAtOnceWithPathValueAndRange) {
   doc["specimen"]["porosity"] = "0.7";
   doc["specimen"]["fidelity"] = "ultra";
   doc["numerics"]["local_damping"] = "1.0";
-  doc["numerics"]["timestep_safety"] = "1.5";
+  doc["numerics"]["timestep_safety"] = "1.6";
   doc["numerics"]["max_overlap_fraction"] = "1.2";
   doc["numerics"]["density_scaling"] = "0.5";
   const auto p = scene_problems(doc);
@@ -113,7 +114,7 @@ TEST(SceneValidation, EveryProblemAtOnceWithPathValueAndRange) {
   EXPECT_TRUE(has(p, "materials.ball_ball.bond.gap: must be >= 0 m, got -1 mm")) << joined(p);
   EXPECT_TRUE(has(p, "specimen.porosity: must be in [0.05, 0.6], got 0.7")) << joined(p);
   EXPECT_TRUE(has(p, "numerics.local_damping: must be in [0, 0.99], got 1.0")) << joined(p);
-  EXPECT_TRUE(has(p, "numerics.timestep_safety: must be in (0, 1], got 1.5")) << joined(p);
+  EXPECT_TRUE(has(p, "numerics.timestep_safety: must be in (0, 1.5], got 1.6")) << joined(p);
   const std::string all = joined(p);
   EXPECT_NE(all.find("materials.ball_ball.effective_modulus: expected a pressure"),
             std::string::npos)
@@ -152,6 +153,28 @@ TEST(SceneValidation, DensityScalingWithClumpGravelIsRefused) {
   doc["specimen"]["gravel_aspect_ratio"] = "1.0";
   doc["numerics"]["generation_density_scaling"] = "25";
   EXPECT_EQ(only_problem(), "numerics.generation_density_scaling: must be in [1, 20], got 25");
+}
+
+// The generation's timestep safety defaults to the test's and keys the specimen; given on its
+// own it keeps the specimen while the test's step changes (reference: the key's definition in
+// specimen.cpp, and the 1.5 limit of scene.hpp from the stability map).
+TEST(SceneValidation, GenerationTimestepSafetyKeysTheSpecimen) {
+  YAML::Node doc = group_b();
+  const exp::Scene base = exp::parse_scene(doc, "scene.yaml", kConfigs);
+  EXPECT_EQ(base.numerics.timestep_safety, 0.8);
+  EXPECT_EQ(base.numerics.generation_timestep_safety, 0.8);
+  doc["numerics"]["timestep_safety"] = "1.2";
+  const exp::Scene faster = exp::parse_scene(doc, "scene.yaml", kConfigs);
+  EXPECT_EQ(faster.numerics.generation_timestep_safety, 1.2);
+  EXPECT_NE(exp::specimen_key(faster), exp::specimen_key(base));
+  doc["numerics"]["generation_timestep_safety"] = "0.8";
+  const exp::Scene same_specimen = exp::parse_scene(doc, "scene.yaml", kConfigs);
+  EXPECT_EQ(same_specimen.numerics.timestep_safety, 1.2);
+  EXPECT_EQ(exp::specimen_key(same_specimen), exp::specimen_key(base));
+  doc["numerics"]["generation_timestep_safety"] = "1.6";
+  const auto p = scene_problems(doc);
+  ASSERT_EQ(p.size(), 1u) << joined(p);
+  EXPECT_EQ(p[0], "numerics.generation_timestep_safety: must be in (0, 1.5], got 1.6");
 }
 
 TEST(SceneValidation, RelationsAndUnknownKeys) {

@@ -254,6 +254,46 @@ TEST(TriaxialSpecimen, GenerationDensityScalingMakesAndKeysTheSpecimen) {
       << "scaling the generation changed no position: the test cannot tell the factors apart";
 }
 
+// Reference: generation at the safety given directly, as for the density scaling above.
+// numerics.generation_timestep_safety makes and keys the specimen (not given: timestep_safety),
+// so a test can step with a larger safety on the specimen of the default one: the specimen of
+// (1.2, generation 0.8) is bit for bit that of the default scene, and its test takes fewer
+// steps to the same strain.
+TEST(TriaxialSpecimen, GenerationTimestepSafetyMakesAndKeysTheSpecimen) {
+  const Scene plain = testing::group_b({{"protocol.max_axial_strain", "0.01"}});
+  const Scene test_only = testing::group_b({{"protocol.max_axial_strain", "0.01"},
+                                            {"numerics.timestep_safety", "1.2"},
+                                            {"numerics.generation_timestep_safety", "0.8"}});
+  const Scene faster = testing::group_b({{"numerics.timestep_safety", "1.2"}});
+  EXPECT_EQ(specimen_key(test_only), specimen_key(plain));
+  EXPECT_NE(specimen_key(faster), specimen_key(plain));
+
+  const auto a = testing::cached_specimen(plain);
+  const auto b = generate_specimen(test_only);
+  ASSERT_EQ(a->pos.size(), b->pos.size());
+  EXPECT_EQ(std::memcmp(a->pos.data(), b->pos.data(), a->pos.size() * sizeof(a->pos[0])), 0);
+  EXPECT_EQ(a->steps, b->steps);
+  const auto c = generate_specimen(faster);
+  ASSERT_EQ(c->pos.size(), a->pos.size());
+  EXPECT_NE(std::memcmp(c->pos.data(), a->pos.data(), a->pos.size() * sizeof(a->pos[0])), 0)
+      << "the generation's safety changed no position: the test cannot tell them apart";
+
+  const TriaxialResult r0 = run_triaxial(plain, {.sigma_3 = 0.8e6}, a);
+  const TriaxialResult r1 = run_triaxial(test_only, {.sigma_3 = 0.8e6}, a);
+  ASSERT_TRUE(r0.ok) << r0.failure;
+  ASSERT_TRUE(r1.ok) << r1.failure;
+  // The test steps at 1.5x the step: the series samples every protocol.sample_every steps,
+  // so its first interval is 1.5x as long (the two consolidations end in slightly different
+  // states, hence the band).
+  ASSERT_GE(r0.series.time.size(), 2u);
+  ASSERT_GE(r1.series.time.size(), 2u);
+  const double ratio =
+      (r1.series.time[1] - r1.series.time[0]) / (r0.series.time[1] - r0.series.time[0]);
+  EXPECT_GT(ratio, 1.4);
+  EXPECT_LT(ratio, 1.6);
+  EXPECT_LT(r1.summary.steps, r0.summary.steps);
+}
+
 // Reference: the specimen before sorting. morton_sort_specimen is a permutation of the
 // (position, radius) pairs into Morton order, sorting twice gives the first sort's order
 // bit for bit (so a file sorted by a generation is left as it is when read), and specimens

@@ -98,9 +98,20 @@ struct Protocol {
   double inertial_number = 0.0;            // loading rate; 0: the fidelity level's limit
 };
 
+// The largest timestep safety factor a scene may ask for (dt = safety * min sqrt(m / k_sum),
+// k_sum summing a body's contact springs). The stability map (reports/stability) found every
+// quasi-static row of both contact models stable up to 1.5 and the base rows unstable at 1.8
+// (linear: radius ratio 1; parallel bond: the base point), so the parser stops at 1.5.
+inline constexpr double kMaxTimestepSafety = 1.5;
+
 struct Numerics {
   double local_damping = 0.7;
   double timestep_safety = 0.8;
+  // The timestep safety the specimen is generated with (part of the specimen key, like
+  // generation_density_scaling). Not given: timestep_safety. Setting it lets a test run with
+  // another step than its specimen was made with, e.g. to measure the step's error on one
+  // packing (configs/studies/timestep_safety.yaml).
+  double generation_timestep_safety = 0.8;
   long seed = 1;
   int threads = 0;  // 0: all available
   // Overlap guard while shearing; 0 takes the fidelity level's shear_overlap_fraction.
