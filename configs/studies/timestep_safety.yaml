@@ -2,7 +2,9 @@
 # Every setting steps on the same specimens (numerics.generation_timestep_safety 0.8, each
 # seed's packing generated once), so the errors are the step's own, not a new packing's. The
 # reference is the default 0.8 at standard with density scaling 3, the setting the full-scale
-# test uses; the stability map (reports/stability) finds both contact models stable up to 1.5.
+# test uses. With scaling the parser allows at most 1.1 (scene.hpp kMaxScaledTimestepSafety:
+# at 1.2 the consolidation's unbalanced-force ratio stayed at about 1 %, at 1.5 no
+# consolidation ended; without scaling the stability map allows 1.5).
 # Strength only (no unload-reload loops): what the full-scale test is timed for.
 #
 #   build/release/bin/fidelity_study --study configs/studies/timestep_safety.yaml \
@@ -21,11 +23,7 @@ settings:
     level: standard
     set: {numerics.density_scaling: "3", numerics.timestep_safety: "1.0",
           numerics.generation_timestep_safety: "0.8"}
-  - label: safety 1.2
+  - label: safety 1.1
     level: standard
-    set: {numerics.density_scaling: "3", numerics.timestep_safety: "1.2",
-          numerics.generation_timestep_safety: "0.8"}
-  - label: safety 1.5
-    level: standard
-    set: {numerics.density_scaling: "3", numerics.timestep_safety: "1.5",
+    set: {numerics.density_scaling: "3", numerics.timestep_safety: "1.1",
           numerics.generation_timestep_safety: "0.8"}

@@ -209,6 +209,31 @@ Scene parse_scene(const YAML::Node& document, const std::string& source_name,
         {"density_scaling", s.numerics.density_scaling},
         {"generation_density_scaling",
          nu->has("generation_density_scaling") ? s.numerics.generation_density_scaling : 1.0}};
+    // With a scaling factor every small ball sits right at the stability limit, and above a
+    // safety of about 1.1 some ring: at standard (f 3, seed 3, 1.6 MPa) the unbalanced-force
+    // ratio of consolidation fell to 1e-5 within 400 steps at 1.0, 1.1 and 1.15 (3e-4), but
+    // stayed at 0.010-0.013 for 4,000 steps at 1.2, and at 1.5 no consolidation ended. (One
+    // tangential spring on a sphere has omega^2 = k (1/m + r^2/I) = 3.5 k/m, so leapfrog needs
+    // dt < 1.07 sqrt(m/k); a ball's k_sum over several contacts is what leaves the margin.)
+    // A generation safety not given is timestep_safety's and is reported there; a value out
+    // of the plain range has its own error already.
+    const auto check_scaled = [&](const char* key, double safety, double factor) {
+      if (factor > 1.0 && safety > kMaxScaledTimestepSafety && safety <= kMaxTimestepSafety)
+        nu->diagnostics().error(
+            nu->path_of(key),
+            "must be at most " + io::format_quantity(kMaxScaledTimestepSafety, Dim::Dimensionless) +
+                " with density scaling (factor " +
+                io::format_quantity(factor, Dim::Dimensionless) + "), got " +
+                io::format_quantity(safety, Dim::Dimensionless) +
+                ": the scaled balls sit at the stability limit and ring above it");
+    };
+    check_scaled("timestep_safety", s.numerics.timestep_safety, s.numerics.density_scaling);
+    if (nu->has("generation_timestep_safety"))
+      check_scaled("generation_timestep_safety", s.numerics.generation_timestep_safety,
+                   s.numerics.generation_density_scaling);
+    else if (!(s.numerics.density_scaling > 1.0))
+      check_scaled("timestep_safety", s.numerics.timestep_safety,
+                   s.numerics.generation_density_scaling);
     for (const auto& [key, factor] : factors)
       if (factor != 1.0 && s.specimen.gravel_aspect_ratio != 1.0)
         nu->diagnostics().error(nu->path_of(key),

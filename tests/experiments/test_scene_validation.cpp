@@ -177,6 +177,37 @@ TEST(SceneValidation, GenerationTimestepSafetyKeysTheSpecimen) {
   EXPECT_EQ(p[0], "numerics.generation_timestep_safety: must be in (0, 1.5], got 1.6");
 }
 
+// With density scaling the safety stops at 1.1 (scene.hpp kMaxScaledTimestepSafety, measured:
+// above it the scaled balls ring), for the test's factor and for the generation's, each
+// reported once at the key that set the value.
+TEST(SceneValidation, DensityScalingCapsTheTimestepSafety) {
+  YAML::Node doc = group_b();
+  const std::string ring = ": the scaled balls sit at the stability limit and ring above it";
+  const auto only = [&] {
+    const auto p = scene_problems(doc);
+    EXPECT_EQ(p.size(), 1u) << joined(p);
+    return p.empty() ? std::string() : p[0];
+  };
+  doc["numerics"]["timestep_safety"] = "1.2";
+  EXPECT_TRUE(scene_problems(doc).empty()) << joined(scene_problems(doc));  // no scaling
+  doc["numerics"]["density_scaling"] = "3";
+  EXPECT_EQ(only(), "numerics.timestep_safety: must be at most 1.1 with density scaling "
+                    "(factor 3), got 1.2" + ring);
+  doc["numerics"]["timestep_safety"] = "1.1";
+  EXPECT_TRUE(scene_problems(doc).empty()) << joined(scene_problems(doc));
+  // The generation's factor alone, with the test's safety as the generation's.
+  doc["numerics"]["density_scaling"] = "1";
+  doc["numerics"]["generation_density_scaling"] = "2";
+  doc["numerics"]["timestep_safety"] = "1.3";
+  EXPECT_EQ(only(), "numerics.timestep_safety: must be at most 1.1 with density scaling "
+                    "(factor 2), got 1.3" + ring);
+  doc["numerics"]["generation_timestep_safety"] = "1.2";
+  EXPECT_EQ(only(), "numerics.generation_timestep_safety: must be at most 1.1 with density "
+                    "scaling (factor 2), got 1.2" + ring);
+  doc["numerics"]["generation_timestep_safety"] = "0.8";
+  EXPECT_TRUE(scene_problems(doc).empty()) << joined(scene_problems(doc));
+}
+
 TEST(SceneValidation, RelationsAndUnknownKeys) {
   YAML::Node doc = group_b();
   doc["protocol"]["cycle_fractions"] = YAML::Load("[0.55, 0.30]");

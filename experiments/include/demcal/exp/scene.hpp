@@ -103,6 +103,9 @@ struct Protocol {
 // quasi-static row of both contact models stable up to 1.5 and the base rows unstable at 1.8
 // (linear: radius ratio 1; parallel bond: the base point), so the parser stops at 1.5.
 inline constexpr double kMaxTimestepSafety = 1.5;
+// With quasi-static density scaling (numerics.density_scaling > 1) the limit is 1.1: every
+// scaled ball is then at the limit, and above 1.1 some ring (measured; scene.cpp).
+inline constexpr double kMaxScaledTimestepSafety = 1.1;
 
 struct Numerics {
   double local_damping = 0.7;
