@@ -282,9 +282,10 @@ TEST(TriaxialSpecimen, GenerationTimestepSafetyMakesAndKeysTheSpecimen) {
   const TriaxialResult r1 = run_triaxial(test_only, {.sigma_3 = 0.8e6}, a);
   ASSERT_TRUE(r0.ok) << r0.failure;
   ASSERT_TRUE(r1.ok) << r1.failure;
-  // The test steps at 1.5x the step: the series samples every protocol.sample_every steps,
-  // so its first interval is 1.5x as long (the two consolidations end in slightly different
-  // states, hence the band).
+  // The test steps at 1.5x the step. Shearing 1 % at ci takes about 700 steps at 0.8, so the
+  // series samples every step (triaxial.cpp: expected steps / 600 apart, rounded down, at
+  // least one) and its first interval is one step, 1.5x as long (the two consolidations end
+  // in slightly different states, hence the band).
   ASSERT_GE(r0.series.time.size(), 2u);
   ASSERT_GE(r1.series.time.size(), 2u);
   const double ratio =
