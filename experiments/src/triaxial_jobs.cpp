@@ -49,7 +49,7 @@ void fields(IO&& io, R& r) {
   io(r.ok, r.failure);
   io(s.sigma_3, s.q_f, s.eps_1_f, s.eps_v_end, s.sigma_3_max_error, s.max_inertial_number);
   io(s.balls, s.steps, s.bonds_installed, s.bonds_broken, s.porosity, s.wall_seconds);
-  io(s.rebuilds, s.resorts);
+  io(s.rebuilds, s.resorts, s.steps_before_shear);
   io(s.peak_found);
   auto& t = r.series;
   io(t.sigma_3_target, t.time, t.eps_1, t.eps_r, t.eps_v, t.sigma_1, t.sigma_3);

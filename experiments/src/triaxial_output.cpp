@@ -121,6 +121,7 @@ void write_triaxial_results(const std::string& dir, const Scene& scene,
     h5.write_attr(g, "max_inertial_number", s.max_inertial_number);
     h5.write_attr(g, "balls", static_cast<long long>(s.balls));
     h5.write_attr(g, "steps", static_cast<long long>(s.steps));
+    h5.write_attr(g, "steps_before_shear", static_cast<long long>(s.steps_before_shear));
     h5.write_attr(g, "bonds_installed", static_cast<long long>(s.bonds_installed));
     h5.write_attr(g, "bonds_broken", static_cast<long long>(s.bonds_broken));
     h5.write_attr(g, "rebuilds", static_cast<long long>(s.rebuilds));
@@ -245,17 +246,19 @@ void write_synthetic_target(const std::string& yaml_file, const Scene& scene,
 std::string summary_table(const std::vector<TriaxialResult>& results) {
   std::ostringstream o;
   char line[256];
-  std::snprintf(line, sizeof line, "%9s %9s %8s %9s %9s %8s %7s %9s %s\n", "sigma_3", "q_f",
-                "eps_1f", "eps_v_end", "G", "wall", "balls", "steps", "status");
+  std::snprintf(line, sizeof line, "%9s %9s %8s %9s %9s %8s %7s %9s %9s %8s %s\n", "sigma_3",
+                "q_f", "eps_1f", "eps_v_end", "G", "wall", "balls", "steps", "to shear",
+                "rebuilds", "status");
   o << line;
-  std::snprintf(line, sizeof line, "%9s %9s %8s %9s %9s %8s %7s %9s\n", "MPa", "MPa", "%", "%",
-                "MPa", "s", "", "");
+  std::snprintf(line, sizeof line, "%9s %9s %8s %9s %9s %8s %7s %9s %9s %8s\n", "MPa", "MPa", "%",
+                "%", "MPa", "s", "", "", "steps", "");
   o << line;
   for (const TriaxialResult& r : results) {
     const TriaxialSummary& s = r.summary;
-    std::snprintf(line, sizeof line, "%9.3f %9.3f %8.2f %9.2f %9.1f %8.1f %7ld %9ld %s\n",
+    std::snprintf(line, sizeof line, "%9.3f %9.3f %8.2f %9.2f %9.1f %8.1f %7ld %9ld %9ld %8ld %s\n",
                   s.sigma_3 / 1e6, s.q_f / 1e6, 100 * s.eps_1_f, 100 * s.eps_v_end,
-                  mean_loop_g(r) / 1e6, s.wall_seconds, s.balls, s.steps,
+                  mean_loop_g(r) / 1e6, s.wall_seconds, s.balls, s.steps, s.steps_before_shear,
+                  s.rebuilds,
                   r.ok ? (s.peak_found ? "ok" : "ok (no peak)") : ("FAILED: " + r.failure).c_str());
     o << line;
   }

@@ -39,6 +39,8 @@ TEST(TriaxialJobs, AJobGivesTheDirectRunBitForBit) {
   EXPECT_EQ(r.summary.eps_1_f, direct.summary.eps_1_f);
   EXPECT_EQ(r.summary.eps_v_end, direct.summary.eps_v_end);
   EXPECT_EQ(r.summary.steps, direct.summary.steps);
+  EXPECT_EQ(r.summary.steps_before_shear, direct.summary.steps_before_shear);
+  EXPECT_EQ(r.summary.rebuilds, direct.summary.rebuilds);
   EXPECT_EQ(r.summary.balls, direct.summary.balls);
   EXPECT_EQ(r.summary.porosity, direct.summary.porosity);
   EXPECT_EQ(r.summary.peak_found, direct.summary.peak_found);

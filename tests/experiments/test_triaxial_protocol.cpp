@@ -39,6 +39,19 @@ TEST(TriaxialProtocol, StopAfterPeakEndsEarlierWithFewerSteps) {
   EXPECT_TRUE(std::equal(early.series.sigma_3.begin(), early.series.sigma_3.end(),
                          full.series.sigma_3.begin()));
   EXPECT_LE(early.summary.q_f, full.summary.q_f);
+  // Both ran the same steps before shearing, and the rest is the shearing: its time over its
+  // steps is the same step in both runs (the shear lasts about 2x longer in the full run, so
+  // a count that put shear steps before the shear, or missed some, gives two different
+  // steps). The step is constant while shearing here (the two agree to the last bit, 750
+  // steps before it at ci), and a count off by one step would move the ratio by 7e-5.
+  EXPECT_EQ(early.summary.steps_before_shear, full.summary.steps_before_shear);
+  EXPECT_GT(early.summary.steps_before_shear, 0);
+  auto shear_dt = [](const TriaxialResult& r) {
+    return r.series.time.back() / static_cast<double>(r.summary.steps - r.summary.steps_before_shear);
+  };
+  EXPECT_NEAR(shear_dt(early) / shear_dt(full), 1.0, 1e-9);
+  std::printf("%ld steps before shearing; shear time per step %.17g s (early) and %.17g s (full)\n",
+              full.summary.steps_before_shear, shear_dt(early), shear_dt(full));
   std::printf("early stop at eps_1 %.4f after %ld steps (peak %.3f MPa at %.4f); full run %ld "
               "steps to %.4f, q_f %.3f MPa\n",
               early.series.eps_1.back(), early.summary.steps, early.summary.q_f / 1e6,

@@ -35,6 +35,10 @@ struct TriaxialSummary {
   double max_inertial_number = 0;
   long balls = 0;
   long steps = 0;
+  // Of steps, those before shearing: the equilibration with the test's laws, the bonds'
+  // installation and the isotropic consolidation (a ringing servo or a step too large for
+  // the scene shows here first).
+  long steps_before_shear = 0;
   long bonds_installed = 0;
   long bonds_broken = 0;
   long rebuilds = 0;  // neighbour-list rebuilds of the test (after generation)
