@@ -46,6 +46,13 @@ add_executable(fidelity_study fidelity_study.cpp)
 target_link_libraries(fidelity_study PRIVATE demcal_experiments demcal_core_dem demcal_io demcal_warnings)
 target_compile_features(fidelity_study PRIVATE cxx_std_20)
 
+# core_handoff: one cache line's trip between two cores (what the 2-thread step pays per line
+# it hands over; reports/bench/profile.md, session 17).
+add_executable(core_handoff core_handoff.cpp)
+find_package(Threads REQUIRED)
+target_link_libraries(core_handoff PRIVATE Threads::Threads demcal_warnings)
+target_compile_features(core_handoff PRIVATE cxx_std_20)
+
 # log_bench: the cost of the calibration log's per-evaluation atomic rewrite (issue 9).
 if(TARGET demcal_calibrate)
   add_executable(log_bench log_bench.cpp)

@@ -67,6 +67,10 @@ MPIRUN="mpirun --allow-run-as-root --bind-to core --oversubscribe"
   command -v liggghts >/dev/null && echo "liggghts $(dpkg-query -W -f='${Version}' liggghts 2>/dev/null)"
   echo "command $cmdline"
   echo "OMP_WAIT_POLICY ${OMP_WAIT_POLICY:-unset (libgomp default)}"
+  # How long a cache line takes between the two cores (the 2-thread runs depend on it, and a
+  # VM's vCPUs may be moved: 84 or 190 ns on the same host type, profile.md session 17).
+  handoff=$(dirname "$DEM_BENCH")/core_handoff
+  [ -x "$handoff" ] && [ "$(nproc)" -ge 2 ] && echo "core_handoff_before $("$handoff" | sed 's/.*handoff //')"
 } > "$out/machine.txt"
 
 for tag in $sizes; do
@@ -100,4 +104,5 @@ for rep in $(seq 1 "$reps"); do
     done
   done
 done
+[ -x "$handoff" ] && [ "$(nproc)" -ge 2 ] && echo "core_handoff_after $("$handoff" | sed 's/.*handoff //')" >> "$out/machine.txt"
 python3 "$here/summarize_peers.py" "$out" --tol "$TOL" | tee "$out/summary.md"
