@@ -40,7 +40,7 @@ TEST(TriaxialProtocol, StopAfterPeakEndsEarlierWithFewerSteps) {
                          full.series.sigma_3.begin()));
   EXPECT_LE(early.summary.q_f, full.summary.q_f);
   // Both ran the same steps before shearing, and the rest is the shearing: its time over its
-  // steps is the same step in both runs (the shear lasts about 2x longer in the full run, so
+  // steps is the same step in both runs (the full run shears 1.5x as many steps, so
   // a count that put shear steps before the shear, or missed some, gives two different
   // steps). The step is constant while shearing here (the two agree to the last bit, 750
   // steps before it at ci), and a count off by one step would move the ratio by 7e-5.
