@@ -42,7 +42,8 @@ int main(int argc, char** argv) {
     if (a == "--cpus" && k + 1 < argc) {
       if (std::sscanf(argv[++k], "%d,%d", &cpu_a, &cpu_b) != 2 || cpu_a < 0 || cpu_b < 0)
         usage("--cpus wants two CPU numbers, e.g. 0,1");
-      if (cpu_a == cpu_b) usage("--cpus wants two different CPUs (one CPU only times the scheduler)");
+      if (cpu_a == cpu_b)
+        usage("--cpus wants two different CPUs (one CPU only times the scheduler)");
     } else if (a == "--turns" && k + 1 < argc) {
       char* end = nullptr;
       turns = std::strtol(argv[++k], &end, 10);
@@ -71,7 +72,8 @@ int main(int argc, char** argv) {
   }
   other.join();
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  if (!pinned_a || !pinned_b) std::fprintf(stderr, "core_handoff: warning: could not pin both threads\n");
+  if (!pinned_a || !pinned_b)
+    std::fprintf(stderr, "core_handoff: warning: could not pin both threads\n");
   std::printf("cpus %d,%d: %ld turns in %.3f s, one-way handoff %.1f ns\n", cpu_a, cpu_b, turns, s,
               1e9 * s / static_cast<double>(turns));
   return 0;

@@ -185,7 +185,8 @@ TriaxialResult run_triaxial(const Scene& scene, const TriaxialRequest& req,
     }
 
     // Shearing: platens at constant speed, lateral servo holds sigma_3.
-    res.summary.steps_before_shear = w.step_count();  // as steps, from the built world
+    // Counted as summary.steps is: from the world built for this test (its step 0).
+    res.summary.steps_before_shear = w.step_count();
     w.stage = "shearing";
     w.settings.max_overlap_fraction = scene.numerics.max_overlap_fraction > 0.0
                                           ? scene.numerics.max_overlap_fraction

@@ -47,7 +47,8 @@ TEST(TriaxialProtocol, StopAfterPeakEndsEarlierWithFewerSteps) {
   EXPECT_EQ(early.summary.steps_before_shear, full.summary.steps_before_shear);
   EXPECT_GT(early.summary.steps_before_shear, 0);
   auto shear_dt = [](const TriaxialResult& r) {
-    return r.series.time.back() / static_cast<double>(r.summary.steps - r.summary.steps_before_shear);
+    const long shear_steps = r.summary.steps - r.summary.steps_before_shear;
+    return r.series.time.back() / static_cast<double>(shear_steps);
   };
   EXPECT_NEAR(shear_dt(early) / shear_dt(full), 1.0, 1e-9);
   std::printf("%ld steps before shearing; shear time per step %.17g s (early) and %.17g s (full)\n",
