@@ -12,6 +12,29 @@
 
 namespace demcal::dem {
 
+namespace {
+// Sorts the k <= W distinct keys at v (not the largest key) by rank, over W places.
+template <std::size_t W>
+inline void rank_sort(std::uint64_t* v, std::size_t k) {
+  std::uint64_t in[W];
+  for (std::size_t q = 0; q < W; ++q) in[q] = q < k ? v[q] : ~std::uint64_t{0};
+  for (std::size_t p = 0; p < k; ++p) {
+    std::uint32_t rank = 0;
+    for (std::size_t q = 0; q < W; ++q) rank += in[q] < in[p] ? 1u : 0u;
+    v[rank] = in[p];
+  }
+}
+}  // namespace
+
+void NeighborSearch::PairBuffer::room_for(std::size_t extra) {
+  if (size + extra <= capacity) return;
+  const std::size_t cap = std::max({2 * capacity, size + extra, std::size_t{4096}});
+  std::unique_ptr<std::uint64_t[]> grown(new std::uint64_t[cap]);
+  std::copy(data.get(), data.get() + size, grown.get());
+  data = std::move(grown);
+  capacity = cap;
+}
+
 void NeighborSearch::find_pairs(const std::vector<Vec3>& pos, const std::vector<double>& radius,
                                 double skin, std::vector<std::uint64_t>& pairs, int threads) {
   pairs.clear();
@@ -32,11 +55,24 @@ void NeighborSearch::find_pairs(const std::vector<Vec3>& pos, const std::vector<
   constexpr double inv_log = 2.0;  // 1 / log2(sqrt 2)
   const int n_classes =
       std::max(1, static_cast<int>(std::floor(std::log2(r_max / r_min) * inv_log + 1e-12)) + 1);
-  grids_.assign(n_classes, Grid{});
+  // The grids keep their arrays' memory from search to search (a rebuild refills them).
+  grids_.resize(n_classes);
+  for (Grid& g : grids_) {
+    g.r_max = 0.0;
+    g.start.clear();
+    g.bodies.clear();
+  }
+  // A body's class is the number of class bounds r_min 2^(k/2) (k >= 1) at or below its
+  // radius, less 1e-12 in the exponent as the count of classes has it. Compared, not taken
+  // from a log2 per body (1.3 ms of a 33 ms search at the full level's 197k balls): the
+  // bounds decide only which grid a body is filed in, never which pairs are found (each
+  // grid's cells are sized for the largest radius filed in it).
+  std::vector<double> bound(n_classes, 0.0);
+  for (int c = 1; c < n_classes; ++c) bound[c] = r_min * std::exp2((c - 1e-12) / inv_log);
   body_class_.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
-    int c = static_cast<int>(std::floor(std::log2(radius[i] / r_min) * inv_log + 1e-12));
-    c = std::clamp(c, 0, n_classes - 1);
+    int c = 0;
+    while (c + 1 < n_classes && radius[i] >= bound[c + 1]) ++c;
     body_class_[i] = c;
     grids_[c].r_max = std::max(grids_[c].r_max, radius[i]);
   }
@@ -62,14 +98,16 @@ void NeighborSearch::find_pairs(const std::vector<Vec3>& pos, const std::vector<
     iy = std::clamp(static_cast<int>((x.y - g.origin.y) / g.cell), 0, g.ny - 1);
     iz = std::clamp(static_cast<int>((x.z - g.origin.z) / g.cell), 0, g.nz - 1);
   };
-  for (std::size_t i = 0; i < n; ++i) {
-    Grid& g = grids_[body_class_[i]];
+  const int n_threads = threads > 0 ? threads : omp_get_max_threads();
+  const std::ptrdiff_t ns = static_cast<std::ptrdiff_t>(n);
+#pragma omp parallel for num_threads(n_threads) schedule(static) if (n_threads > 1)
+  for (std::ptrdiff_t i = 0; i < ns; ++i) {
+    const Grid& g = grids_[body_class_[i]];
     int ix, iy, iz;
     cell_coord(g, pos[i], ix, iy, iz);
-    const std::uint32_t cell = (static_cast<std::uint32_t>(iz) * g.ny + iy) * g.nx + ix;
-    cell_of_[i] = cell;
-    ++g.start[cell + 1];
+    cell_of_[i] = (static_cast<std::uint32_t>(iz) * g.ny + iy) * g.nx + ix;
   }
+  for (std::size_t i = 0; i < n; ++i) ++grids_[body_class_[i]].start[cell_of_[i] + 1];
   for (Grid& g : grids_) {
     if (g.start.empty()) continue;
     for (std::size_t k = 1; k < g.start.size(); ++k) g.start[k] += g.start[k - 1];
@@ -94,19 +132,20 @@ void NeighborSearch::find_pairs(const std::vector<Vec3>& pos, const std::vector<
     }
   }
 
-  const int n_threads = threads > 0 ? threads : omp_get_max_threads();
   thread_pairs_.resize(n_threads);
   thread_count_.resize(n_threads);
   range_start_.assign(static_cast<std::size_t>(n_threads) + 1, 0);
   first_start_.resize(n + 1);
-  for (auto& v : thread_pairs_) v.clear();
+  for (auto& v : thread_pairs_) v.size = 0;
 #pragma omp parallel num_threads(n_threads)
   {
     // (A nested region may get fewer threads than asked for: the work below is split over
     // the team there is.)
     const int tid = omp_get_thread_num();
     const std::size_t team = static_cast<std::size_t>(omp_get_num_threads());
-    std::vector<std::uint64_t>& local = thread_pairs_[tid];
+    PairBuffer& local = thread_pairs_[tid];
+    std::uint64_t* out = local.data.get();  // the scan's place and count, local to the thread
+    std::size_t kept = 0;
 #pragma omp for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
       const int a = body_class_[i];
@@ -138,16 +177,26 @@ void NeighborSearch::find_pairs(const std::vector<Vec3>& pos, const std::vector<
             }
             // The candidates' coordinates in cell order: one contiguous run per row.
             const std::uint32_t s1 = g.start[row + x1 + 1];
+            // Every candidate's key is written, and kept if it is within reach: a branch on
+            // the test (17 % of the candidates at the full level) mispredicted often.
+            if (s1 <= s0) continue;
+            if (kept + (s1 - s0) > local.capacity) {
+              local.size = kept;
+              local.room_for(s1 - s0);
+              out = local.data.get();
+            }
             for (std::uint32_t s = s0; s < s1; ++s) {
               const double* q = &g.xyzr[4 * static_cast<std::size_t>(s)];
               const double rr = ri + q[3] + skin;
-              if (!(norm2(Vec3{q[0], q[1], q[2]} - xi) < rr * rr)) continue;
+              const bool near = norm2(Vec3{q[0], q[1], q[2]} - xi) < rr * rr;
               const std::uint32_t j = g.bodies[s];
-              local.push_back(ii < j ? pair_key(ii, j) : pair_key(j, ii));
+              out[kept] = pair_key(std::min(ii, j), std::max(ii, j));
+              kept += near ? 1 : 0;
             }
           }
       }
     }
+    local.size = kept;
     // Sorted by key, in parallel: a counting sort on the first index (O(pairs + bodies)),
     // then each ball's few partners in order. The sorted keys do not depend on the threads.
     // 1. Each thread counts its pairs per first body.
@@ -181,12 +230,24 @@ void NeighborSearch::find_pairs(const std::vector<Vec3>& pos, const std::vector<
 #pragma omp barrier
     for (const std::uint64_t key : local) pairs[count[pair_first(key)]++] = key;
 #pragma omp barrier
-    // 4. Each first body's partners: insertion sort, a handful per ball.
+    // 4. Each first body's partners in order: a handful per ball, each put at its rank
+    // (the number of smaller keys; the keys are distinct), counted over a fixed width of
+    // 8, 16 or 32 with the spare places holding the largest key, so the count is one
+    // vector compare per key and has no data-dependent branch. An insertion sort
+    // mispredicted its inner loop's exit about once per key: 14 ms of a 60 ms search on the
+    // full level's 197k balls (4.8 partners per ball, 1,500 with more than 24), one thread.
+    // A longer run (a large ball's many small partners) by std::sort.
     for (std::size_t f = f0; f < f1; ++f) {
       std::uint64_t* lo = pairs.data() + first_start_[f];
-      std::uint64_t* hi = pairs.data() + first_start_[f + 1];
-      for (std::uint64_t* p = lo + 1; p < hi; ++p)
-        for (std::uint64_t* q = p; q > lo && q[-1] > q[0]; --q) std::swap(q[-1], q[0]);
+      const std::size_t k = first_start_[f + 1] - first_start_[f];
+      if (k <= 8)
+        rank_sort<8>(lo, k);
+      else if (k <= 16)
+        rank_sort<16>(lo, k);
+      else if (k <= 32)
+        rank_sort<32>(lo, k);
+      else
+        std::sort(lo, lo + k);
     }
   }
 }

@@ -249,7 +249,12 @@ void World::update_wall_lists() {
   if (cylinder) wall_at_rebuild_[nw - 1] = cylinder->radius;
   wall_drift_ = 0.0;
   wall_list_disp_ = max_disp_;  // bodies have moved at most this since the positions used
-  for (std::size_t b = 0; b < n; ++b) {
+  // Each body on its own (full level, 197k balls: 2.1 ms serial at every rebuild).
+  const int nt = step_threads();
+  const std::ptrdiff_t nb = static_cast<std::ptrdiff_t>(n);
+#pragma omp parallel for num_threads(nt) schedule(static) if (nt > 1)
+  for (std::ptrdiff_t bi = 0; bi < nb; ++bi) {
+    const std::size_t b = static_cast<std::size_t>(bi);
     const Vec3 x = bodies.pos[b];
     const double reach = bodies.radius[b] + skin_;
     std::uint8_t near = 0;

@@ -47,6 +47,67 @@ TEST(NeighborSearch, MatchesBruteForceAtRadiusRatio11) {
   }
 }
 
+// The search's special cases against brute force: a large ball with 5, 12, 28 and 60 small
+// partners (its partners are ordered by rank over 8, 16 or 32 places, or by std::sort past
+// 32), radii exactly on the half-octave class bounds r_min 2^(k/2), and one search object
+// reused over scenes with 7, then 1, then 7 size classes (its grids keep their memory).
+TEST(NeighborSearch, SortWidthsClassBoundsAndReuseMatchBruteForce) {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  auto cluster_scene = [&](std::vector<Vec3>& pos, std::vector<double>& rad) {
+    pos.clear();
+    rad.clear();
+    const int sizes[] = {5, 12, 28, 60};
+    for (int c = 0; c < 4; ++c) {
+      const Vec3 centre{0.1 * c, 0.0, 0.0};
+      pos.push_back(centre);
+      rad.push_back(0.02);  // the large ball first: its index is the pairs' first
+      for (int k = 0; k < sizes[c]; ++k) {  // small balls just off its surface
+        Vec3 d{u(rng), u(rng), u(rng)};
+        d = d * (1.0 / std::sqrt(norm2(d) + 1e-30));
+        pos.push_back(centre + d * (0.02 + 0.002 + 0.0004 * (0.5 + 0.5 * u(rng))));
+        rad.push_back(0.002);
+      }
+    }
+    // Radii on the class bounds: r_min 2^(k/2), k = 0..6, in a row of touching balls.
+    double x = 0.5;
+    for (int k = 0; k <= 6; ++k) {
+      const double r = 0.002 * std::exp2(0.5 * k);
+      pos.push_back({x + r, 0.0, 0.0});
+      rad.push_back(r);
+      x += 2.0 * r - 1e-5;
+    }
+  };
+  std::vector<Vec3> pos;
+  std::vector<double> rad;
+  NeighborSearch search;
+  std::vector<std::uint64_t> pairs;
+  for (int round = 0; round < 6; ++round) {
+    const int threads = 1 + round % 2;
+    if (round == 2 || round == 3) {  // equal balls: one class
+      pos.clear();
+      rad.clear();
+      for (int k = 0; k < 300; ++k) {
+        pos.push_back({0.01 * (k % 7), 0.01 * ((k / 7) % 7), 0.01 * (k / 49)});
+        rad.push_back(0.0051);
+      }
+    } else {
+      cluster_scene(pos, rad);
+    }
+    const double skin = 0.0005;
+    search.find_pairs(pos, rad, skin, pairs, threads);
+    ASSERT_EQ(pairs, brute_force_pairs(pos, rad, skin)) << "round " << round;
+    EXPECT_EQ(search.size_classes(), round == 2 || round == 3 ? 1 : 7) << "round " << round;
+  }
+  // The largest ball of the clusters has more than 32 partners (the std::sort path).
+  cluster_scene(pos, rad);
+  search.find_pairs(pos, rad, 0.0005, pairs, 1);
+  long first_of_60 = 0;
+  const std::uint32_t big = 1 + 5 + 1 + 12 + 1 + 28;  // the fourth large ball
+  for (const std::uint64_t key : pairs) first_of_60 += pair_first(key) == big ? 1 : 0;
+  EXPECT_GT(first_of_60, 32);
+}
+
 TEST(NeighborSearch, WorldContactsFollowMotion) {
   // The engine's slots must always contain every touching pair (brute force), across rebuilds.
   World w;

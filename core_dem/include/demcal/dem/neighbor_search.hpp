@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "demcal/dem/vec3.hpp"
@@ -37,7 +38,21 @@ class NeighborSearch {
   std::vector<std::uint32_t> at_of_;    // and its place in that grid's bodies
   // The counting sort of the pairs: each thread's pairs and its count (then write position)
   // per first body, each thread's range of first bodies, and where each first body's go.
-  std::vector<std::vector<std::uint64_t>> thread_pairs_;
+  // A thread's pairs: a buffer the scan writes every candidate's key into and advances past
+  // the ones within reach (no branch on the test), so it keeps room for a row's candidates
+  // ahead; not zero-filled when it grows (a vector's resize would be, at every rebuild).
+  struct alignas(64) PairBuffer {  // a line each: the threads' counts are not shared
+    std::unique_ptr<std::uint64_t[]> data;
+    std::size_t capacity = 0, size = 0;
+    // Scratch of one call: a copy (a World copied with its search) starts empty.
+    PairBuffer() = default;
+    PairBuffer(const PairBuffer&) {}
+    PairBuffer& operator=(const PairBuffer&) { return *this; }
+    void room_for(std::size_t extra);  // capacity >= size + extra
+    const std::uint64_t* begin() const { return data.get(); }
+    const std::uint64_t* end() const { return data.get() + size; }
+  };
+  std::vector<PairBuffer> thread_pairs_;
   std::vector<std::vector<std::uint32_t>> thread_count_;
   std::vector<std::size_t> range_start_;
   std::vector<std::uint32_t> first_start_;
