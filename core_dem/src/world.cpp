@@ -1669,10 +1669,10 @@ double World::unbalanced_force_ratio() const {
   return (net / static_cast<double>(free_bodies)) / (contact / static_cast<double>(nc));
 }
 
-Energies World::energies() const {
-  // Everything at the time of the last force evaluation t_n: velocities are stored at
-  // t_n + dt/2 and positions at t_n + dt, so both are taken back (leapfrog synchronisation).
-  Energies e;
+double World::kinetic_energy() const {
+  // At the time of the last force evaluation t_n: velocities are stored at t_n + dt/2, so
+  // they are taken back half a step (leapfrog synchronisation).
+  double kinetic = 0.0;
   const double h = 0.5 * dt_;
   for (std::size_t b = 0; b < bodies.size(); ++b) {
     if (bodies.flags[b] & kClumpMember) continue;  // counted with its clump below
@@ -1681,7 +1681,7 @@ Energies World::energies() const {
     if (!(bodies.flags[b] & kFixTranslation)) v -= bodies.force[b] * (bodies.inv_mass[b] * h);
     if (settings.rotation && !(bodies.flags[b] & kFixRotation))
       w -= bodies.torque[b] * (bodies.inv_inertia[b] * h);
-    e.kinetic += 0.5 * m * norm2(v) + 0.5 * 0.4 * m * r * r * norm2(w);
+    kinetic += 0.5 * m * norm2(v) + 0.5 * 0.4 * m * r * r * norm2(w);
   }
   for (std::size_t k = 0; k < clumps.size(); ++k) {
     Vec3 v = clumps.vel[k], L = clumps.ang_mom[k];
@@ -1690,9 +1690,17 @@ Energies World::energies() const {
     const Vec3 Lb = rotate_inverse(clumps.orient[k], L);
     const Vec3 iv = clumps.inv_inertia[k], I = clumps.inertia[k];
     const Vec3 wb{Lb.x * iv.x, Lb.y * iv.y, Lb.z * iv.z};
-    e.kinetic += 0.5 * clumps.mass[k] * norm2(v) +
-                 0.5 * (I.x * wb.x * wb.x + I.y * wb.y * wb.y + I.z * wb.z * wb.z);
+    kinetic += 0.5 * clumps.mass[k] * norm2(v) +
+               0.5 * (I.x * wb.x * wb.x + I.y * wb.y * wb.y + I.z * wb.z * wb.z);
   }
+  return kinetic;
+}
+
+Energies World::energies() const {
+  // Everything at the time of the last force evaluation t_n: velocities are stored at
+  // t_n + dt/2 and positions at t_n + dt, so both are taken back (leapfrog synchronisation).
+  Energies e;
+  e.kinetic = kinetic_energy();
   const bool bonds = contacts_.has_bonds() && bond_law.has_value();
   for (std::size_t c = 0; c < contacts_.size(); ++c) {
     const std::uint32_t i = contacts_.i[c], j = contacts_.j[c];

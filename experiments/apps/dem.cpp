@@ -214,7 +214,7 @@ std::string run_stage(dem::World& w, const exp::DemStageSpec& st, std::size_t in
       const double r = w.unbalanced_force_ratio();
       if (std::isfinite(r) && r < *st.stop_unbalanced_force_below) return "unbalanced_force";
     }
-    if (st.stop_kinetic_energy_below && w.energies().kinetic < *st.stop_kinetic_energy_below)
+    if (st.stop_kinetic_energy_below && w.kinetic_energy() < *st.stop_kinetic_energy_below)
       return "kinetic_energy";
     if (st.stop_servo_within && servo_within(w, *st.stop_servo_within)) return "servo";
   }

@@ -251,7 +251,7 @@ TriaxialResult run_triaxial(const Scene& scene, const TriaxialRequest& req,
       d.bonds_intact.push_back(static_cast<double>(w.bonds_intact()));
       d.bonds_broken.push_back(static_cast<double>(w.bonds_broken()));
       d.unbalanced_force_ratio.push_back(w.unbalanced_force_ratio());
-      d.kinetic_energy.push_back(w.energies().kinetic);
+      d.kinetic_energy.push_back(w.kinetic_energy());
       const std::size_t idx = s.size() - 1;
       // Integral action on the lateral servo: the proportional law needs a standing error to
       // keep the wall moving as the specimen deforms (2-4 % at ci), so shift its target by a

@@ -171,6 +171,7 @@ class World {
   long bonds_broken() const { return bonds_broken_; }
   double unbalanced_force_ratio() const;  // mean |F_net| / mean |F_contact|
   Energies energies() const;
+  double kinetic_energy() const;  // energies().kinetic alone (no pass over the contacts)
   double wall_stress(const PlaneWall& w) const { return w.stress; }
   double plane_area(const PlaneWall& w) const;
   double cylinder_height() const;
