@@ -824,6 +824,39 @@ inline std::size_t contact_slots(BallContacts& C, std::size_t c0, std::size_t c1
       const V3 d = pj - pi;
       const VD rsum = ri + rj;
       const VM touch = dot(d, d) < rsum * rsum;
+      if constexpr (!Bonds) {
+        // Without bonds, no branch per slot: every slot is written into the list and the
+        // count moves on by its lane's bit, the j records are prefetched for every lane, and
+        // the slots to clear (apart now, fn != 0 from last step: one vector compare) take a
+        // branch per lane group that is rarely taken. With a branch per slot on touching
+        // (63 % of the 20k bench's slots) and then on fn, perf put 18 % of the kernel's
+        // samples at the unlisted arm's entry; this form took the 20k bench from 7.56-8.01 s
+        // to 6.15-6.25 on one thread and 4.90-5.01 to 4.19-4.37 on two, 5k even (2.90-3.04
+        // against 2.87-3.03), the same hashes. With bonds almost every slot is listed and
+        // the branch is predicted: this form was 7-15 % slower there, so the bonded pass
+        // keeps the branch (below).
+        unsigned lst = 0;
+        for (std::size_t k = 0; k < m; ++k) lst |= static_cast<unsigned>(touch[k]) << k;
+        const VD fnv = lanes([&](std::size_t k) { return C.fn[c + (k < m ? k : m - 1)]; });
+        const VM livem = fnv != VD(0.0);
+        unsigned live = 0;
+        for (std::size_t k = 0; k < m; ++k) live |= static_cast<unsigned>(livem[k]) << k;
+        for (std::size_t k = 0; k < m; ++k) {
+          const unsigned bit = lst >> k & 1u;
+          listed[c + k] = static_cast<std::uint8_t>(bit);
+          act[na] = static_cast<std::uint32_t>(c + k);
+          na += bit;
+          __builtin_prefetch(x.kv + 8 * static_cast<std::size_t>(jj[k]));
+        }
+        __builtin_prefetch(x.kv + 8 * static_cast<std::size_t>(ii[0]));
+        for (unsigned clear = live & ~lst; clear != 0; clear &= clear - 1) {
+          const std::size_t s = c + static_cast<std::size_t>(__builtin_ctz(clear));
+          C.shear[s] = Vec3{};
+          C.force[s] = Vec3{};
+          C.fn[s] = 0.0;
+        }
+        continue;
+      }
       for (std::size_t k = 0; k < m; ++k) {
         const std::size_t s = c + k;
         bool bonded = false, broke = false;
