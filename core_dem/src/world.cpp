@@ -830,9 +830,9 @@ inline std::size_t contact_slots(BallContacts& C, std::size_t c0, std::size_t c1
         // the slots to clear (apart now, fn != 0 from last step: one vector compare) take a
         // branch per lane group that is rarely taken. With a branch per slot on touching
         // (63 % of the 20k bench's slots) and then on fn, perf put 18 % of the kernel's
-        // samples at the unlisted arm's entry; this form took the 20k bench from 7.56-8.01 s
-        // to 6.15-6.25 on one thread and 4.90-5.01 to 4.19-4.37 on two, 5k even (2.90-3.04
-        // against 2.87-3.03), the same hashes. With bonds almost every slot is listed and
+        // samples at the unlisted arm's entry; this form took the 20k bench from 7.56-8.11 s
+        // to 6.15-6.25 on one thread and 4.90-5.01 to 4.19-4.37 on two, 5k even (2.90-3.09
+        // against 2.87-3.09), the same hashes (reports/bench/profile.md, session 18). With bonds almost every slot is listed and
         // the branch is predicted: this form was 7-15 % slower there, so the bonded pass
         // keeps the branch (below).
         unsigned lst = 0;
