@@ -834,7 +834,7 @@ inline std::size_t contact_slots(BallContacts& C, std::size_t c0, std::size_t c1
         // to 6.15-6.25 on one thread and 4.90-5.01 to 4.19-4.37 on two, 5k even (2.90-3.09
         // against 2.87-3.09), the same hashes (reports/bench/profile.md, session 18). With bonds almost every slot is listed and
         // the branch is predicted: this form was 7-15 % slower there, so the bonded pass
-        // keeps the branch (below).
+        // keeps the branch (the else arm).
         unsigned lst = 0;
         for (std::size_t k = 0; k < m; ++k) lst |= static_cast<unsigned>(touch[k]) << k;
         const VD fnv = lanes([&](std::size_t k) { return C.fn[c + (k < m ? k : m - 1)]; });
@@ -855,22 +855,21 @@ inline std::size_t contact_slots(BallContacts& C, std::size_t c0, std::size_t c1
           C.force[s] = Vec3{};
           C.fn[s] = 0.0;
         }
-        continue;
-      }
-      for (std::size_t k = 0; k < m; ++k) {
-        const std::size_t s = c + k;
-        bool bonded = false, broke = false;
-        if constexpr (Bonds) bonded = C.bonded[s] != 0, broke = C.broke[s] != 0;
-        listed[s] = touch[k] || bonded;
-        if (listed[s]) {
-          act[na++] = static_cast<std::uint32_t>(s);
-          __builtin_prefetch(x.kv + 8 * static_cast<std::size_t>(jj[k]));
-          __builtin_prefetch(x.kv + 8 * static_cast<std::size_t>(ii[k]));
-        } else if (C.fn[s] != 0.0 || broke) {
-          C.shear[s] = Vec3{};
-          C.force[s] = Vec3{};
-          C.fn[s] = 0.0;
-          if constexpr (Bonds) C.broke[s] = 0;
+      } else {
+        for (std::size_t k = 0; k < m; ++k) {
+          const std::size_t s = c + k;
+          const bool broke = C.broke[s] != 0;
+          listed[s] = touch[k] || C.bonded[s] != 0;
+          if (listed[s]) {
+            act[na++] = static_cast<std::uint32_t>(s);
+            __builtin_prefetch(x.kv + 8 * static_cast<std::size_t>(jj[k]));
+            __builtin_prefetch(x.kv + 8 * static_cast<std::size_t>(ii[k]));
+          } else if (C.fn[s] != 0.0 || broke) {
+            C.shear[s] = Vec3{};
+            C.force[s] = Vec3{};
+            C.fn[s] = 0.0;
+            C.broke[s] = 0;
+          }
         }
       }
     }
