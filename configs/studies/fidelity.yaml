@@ -44,6 +44,14 @@ settings:
   - label: damping 0.85
     level: ci
     set: {numerics.local_damping: "0.85"}
+  # The loops' platen speed (default 0.1 of the shearing speed): at the shearing speed the
+  # loop G is the reversal's transient (session 19), and half the default for convergence.
+  - label: loops at 1
+    level: ci
+    set: {protocol.cycle_speed_fraction: "1"}
+  - label: loops at 0.05
+    level: ci
+    set: {protocol.cycle_speed_fraction: "0.05"}
   - label: default
     level: fast
     seeds: [1, 2, 3]

@@ -227,8 +227,9 @@ TriaxialResult run_triaxial(const Scene& scene, const TriaxialRequest& req,
     // the unload-reload loops and the peak are resolved however fast the level shears.
     const double expected_steps = pr.max_axial_strain / (eps_dot * w.dt());
     const long every = std::clamp(static_cast<long>(expected_steps / 600.0), 1L, pr.sample_every);
-    // Loops span a small strain range: sample them eight times as densely.
-    const long every_loop = std::max(1L, every / 8);
+    // Loops span a small strain range: sample them eight times as densely in strain.
+    const long every_loop = std::max(
+        1L, static_cast<long>(static_cast<double>(every) / (8.0 * pr.cycle_speed_fraction)));
     const std::size_t snapshot_every =
         req.snapshot_every > 0 ? static_cast<std::size_t>(req.snapshot_every) : 0;
     std::size_t last_snapshot = 0;  // series size at the last snapshot
@@ -273,7 +274,7 @@ TriaxialResult run_triaxial(const Scene& scene, const TriaxialRequest& req,
             loop.unload_begin = idx;
             loop_top_q = q;
             loop_top_eps = eps_1;
-            set_platens(-1.0);
+            set_platens(-pr.cycle_speed_fraction);
             w.cylinder->servo.target_stress = sigma_3;
           }
           break;
@@ -281,7 +282,7 @@ TriaxialResult run_triaxial(const Scene& scene, const TriaxialRequest& req,
           if (q <= pr.cycle_unload_fraction * loop_top_q) {
             phase = Phase::Reloading;
             loop.reload_begin = idx;
-            set_platens(1.0);
+            set_platens(pr.cycle_speed_fraction);
             w.cylinder->servo.target_stress = sigma_3;
           }
           break;
@@ -289,6 +290,7 @@ TriaxialResult run_triaxial(const Scene& scene, const TriaxialRequest& req,
           if (eps_1 >= loop_top_eps) {
             loop.reload_end = idx;
             s.loops.push_back(loop);
+            set_platens(1.0);
             ++next_cycle;
             phase = Phase::Loading;
           }

@@ -5,8 +5,10 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 
+#include "demcal/exp/analysis/elastic_moduli.hpp"
 #include "demcal/io/diagnostics.hpp"
 #include "test_triaxial_helpers.hpp"
 
@@ -58,6 +60,36 @@ TEST(TriaxialProtocol, StopAfterPeakEndsEarlierWithFewerSteps) {
               early.series.eps_1.back(), early.summary.steps, early.summary.q_f / 1e6,
               early.summary.eps_1_f, full.summary.steps, full.series.eps_1.back(),
               full.summary.q_f / 1e6);
+}
+
+// Reference: convergence in the loop speed (a loop's modulus is the quasi-static elastic
+// response only once slowing the loop further no longer moves it). The default
+// protocol.cycle_speed_fraction (0.1) against half of it, group B at 0.8 MPa: each loop's G
+// within 8 % (measured 2-3 % for seeds 1-3 at 0.8 and 1.6 MPa, session 19). At the shearing
+// speed itself (fraction 1) the unload ended within a few samples and gave G 680-1014 MPa,
+// 7x the converged value: the check that fails if the loops are run at the shearing speed.
+TEST(TriaxialProtocol, LoopModulusIsConvergedInTheLoopSpeed) {
+  const Scene scene = testing::group_b();
+  const Scene slower = testing::group_b({{"protocol.cycle_speed_fraction", "0.05"}});
+  ASSERT_DOUBLE_EQ(scene.protocol.cycle_speed_fraction, 0.1);
+  const auto spec = testing::cached_specimen(scene);
+  const TriaxialRequest req{.sigma_3 = 0.8e6, .cycles = true, .stop_after_peak = true};
+  const TriaxialResult a = run_triaxial(scene, req, spec);
+  const TriaxialResult b = run_triaxial(slower, req, spec);
+  ASSERT_TRUE(a.ok) << a.failure;
+  ASSERT_TRUE(b.ok) << b.failure;
+  ASSERT_EQ(a.series.loops.size(), 2u);
+  ASSERT_EQ(b.series.loops.size(), 2u);
+  const auto ga = analysis::loop_moduli(a.series), gb = analysis::loop_moduli(b.series);
+  for (std::size_t k = 0; k < 2; ++k) {
+    // Each branch resolved: at least 10 samples from the reversal to the unload's end.
+    const auto& l = a.series.loops[k];
+    EXPECT_GE(l.reload_begin - l.unload_begin, 10u) << "loop " << k;
+    ASSERT_TRUE(std::isfinite(ga[k].G) && std::isfinite(gb[k].G)) << "loop " << k;
+    EXPECT_NEAR(ga[k].G / gb[k].G, 1.0, 0.08) << "loop " << k;
+    std::printf("loop %zu: G %.1f MPa at fraction 0.1, %.1f MPa at 0.05 (%zu unload samples)\n",
+                k, ga[k].G / 1e6, gb[k].G / 1e6, l.reload_begin - l.unload_begin);
+  }
 }
 
 // Reference: io::ConfigError lists every problem with its path. A modulus without its unit

@@ -4,9 +4,9 @@
 build: "gcc 12.2.0, NDEBUG, FMA, AVX2, AVX512F, glibc 2.36, AMD EPYC"
 balls: 567
 bonds_installed: 1960
-steps: 11814
+steps: 14944
 loops: 2
-q_f: 2923076.0137101193          # Pa
-eps_v_end: -0.10837563762986019
-sigma_3_final: 800239.03845682251  # Pa, last shearing sample
-G_mean: 766504728.6873039       # Pa, mean over the loops
+q_f: 2927730.9352779496          # Pa
+eps_v_end: -0.10797974099613705
+sigma_3_final: 800905.06458783348  # Pa, last shearing sample
+G_mean: 103168616.92542899       # Pa, mean over the loops

@@ -84,6 +84,13 @@ struct Protocol {
   double max_axial_strain = 0.15;
   std::vector<double> cycle_fractions{0.30, 0.55};  // of the estimated peak q
   double cycle_unload_fraction = 0.7;      // unload each loop down to this fraction of its q
+  // The platens' speed during an unload-reload loop, as a fraction of the shearing speed.
+  // At the shearing speed the loop is the reversal's transient, not the elastic response:
+  // measured (session 19, ci group B, seeds 1-3, 0.2/0.8/1.6 MPa) the loop G was 680-1014 MPa
+  // at 0.8-1.6 MPa with 1, 91-171 at 0.25, 100-187 at 0.1 and 102-192 at 0.05 (0.1 within
+  // 2-3 % of 0.05); at 0.2 MPa the unload ended after one sample with 1 (no G). 0.1 made the
+  // ci tests with loops 0-50 % longer (0.4-0.5 s -> 0.5-0.7 s at 0.8-1.6 MPa).
+  double cycle_speed_fraction = 0.1;
   double consolidation_tolerance = 0.005;  // relative sigma_3 error
   double consolidation_ufr = 0.01;         // unbalanced-force ratio to accept consolidation
   long consolidation_max_steps = 400000;   // the run stops if consolidation takes longer
