@@ -1608,7 +1608,12 @@ void World::update_walls() {
   double drift = 0.0;
   for (std::size_t k = 0; k < planes.size(); ++k) {
     PlaneWall& w = planes[k];
-    if (w.servo.enabled) w.speed = servo_speed(w.servo, w.stress, plane_area(w), w.stiffness);
+    if (w.servo.enabled) {
+      w.speed = servo_speed(w.servo, w.stress, plane_area(w), w.stiffness);
+    } else if (w.accel > 0.0) {
+      const double dv = w.accel * dt_;
+      w.speed = std::clamp(w.target_speed, w.speed - dv, w.speed + dv);
+    }
     w.point += w.normal * (w.speed * dt_);
     if (k < wall_at_rebuild_.size())
       drift = std::max(drift, std::abs(dot(w.point, w.normal) - wall_at_rebuild_[k]));

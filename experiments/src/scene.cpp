@@ -175,6 +175,9 @@ Scene parse_scene(const YAML::Node& document, const std::string& source_name,
   s.protocol.cycle_speed_fraction =
       pr.number_or("cycle_speed_fraction", decltype(s.protocol){}.cycle_speed_fraction,
                    Range{0.0, 1.0, true, false});
+  s.protocol.cycle_ramp_strain =
+      pr.number_or("cycle_ramp_strain", decltype(s.protocol){}.cycle_ramp_strain,
+                   Range::closed(0.0, 0.05));
   s.protocol.consolidation_tolerance =
       pr.number_or("consolidation_tolerance", 0.005, Range{0.0, 0.1, true, false});
   s.protocol.consolidation_ufr =

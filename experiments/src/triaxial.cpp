@@ -201,11 +201,22 @@ TriaxialResult run_triaxial(const Scene& scene, const TriaxialRequest& req,
     w.cylinder->servo.tolerance = 0.1;
     w.cylinder->servo.max_steps_off =
         std::max(20000L, static_cast<long>(0.01 / (eps_dot * w.dt())));
+    // Speed changes at the loops: at once, or at the acceleration that takes the platens from
+    // rest to the shearing speed while they would shear cycle_ramp_strain at it.
+    const double ramp_accel =
+        pr.cycle_ramp_strain > 0.0 ? v_platen * v_platen / (0.5 * h0 * pr.cycle_ramp_strain) : 0.0;
     auto set_platens = [&](double sign) {
-      w.planes[0].speed = sign * v_platen;
-      w.planes[1].speed = sign * v_platen;
+      for (int k = 0; k < 2; ++k) {
+        dem::PlaneWall& p = w.planes[static_cast<std::size_t>(k)];
+        if (ramp_accel > 0.0) {
+          p.target_speed = sign * v_platen;
+          p.accel = ramp_accel;
+        } else {
+          p.speed = sign * v_platen;
+        }
+      }
     };
-    set_platens(1.0);
+    w.planes[0].speed = w.planes[1].speed = v_platen;
     const double q_peak_est =
         req.peak_estimate > 0
             ? req.peak_estimate
@@ -279,6 +290,8 @@ TriaxialResult run_triaxial(const Scene& scene, const TriaxialRequest& req,
           }
           break;
         case Phase::Unloading:
+          // While the platens slow down they still compress: the reload ends at the furthest.
+          loop_top_eps = std::max(loop_top_eps, eps_1);
           if (q <= pr.cycle_unload_fraction * loop_top_q) {
             phase = Phase::Reloading;
             loop.reload_begin = idx;

@@ -92,6 +92,47 @@ TEST(TriaxialProtocol, LoopModulusIsConvergedInTheLoopSpeed) {
   }
 }
 
+// Reference: the same specimen's test without loops (a loop must leave the monotonic curve
+// where it found it; the two runs differ only by chaos, 0.003-0.01 MPa on average here).
+// With the platens' speed changed at once, the reversal dropped q by 0.11-0.19 MPa within a
+// sample and the return to the shearing speed threw q 0.33-0.37 MPa above the curve at 1.6
+// MPa; with the default ramp (0.5 % strain) 0.025-0.044 MPa above and no drop (session 19,
+// seeds 1-3). The bounds, 0.1 MPa over and 0.05 MPa of drop, fail for the instant change.
+TEST(TriaxialProtocol, LoopsRejoinTheMonotonicCurveWithoutAJump) {
+  const Scene scene = testing::group_b();
+  ASSERT_DOUBLE_EQ(scene.protocol.cycle_ramp_strain, 0.005);
+  const auto spec = testing::cached_specimen(scene);
+  const TriaxialResult loops =
+      run_triaxial(scene, {.sigma_3 = 1.6e6, .cycles = true, .stop_after_peak = true}, spec);
+  const TriaxialResult mono =
+      run_triaxial(scene, {.sigma_3 = 1.6e6, .stop_after_peak = true}, spec);
+  ASSERT_TRUE(loops.ok) << loops.failure;
+  ASSERT_TRUE(mono.ok) << mono.failure;
+  const TriaxialSeries& s = loops.series;
+  ASSERT_EQ(s.loops.size(), 2u);
+  auto q_at = [](const TriaxialSeries& m, double eps) {  // the monotonic q, interpolated
+    const auto it = std::lower_bound(m.eps_1.begin(), m.eps_1.end(), eps);
+    const std::size_t i = std::clamp<std::size_t>(it - m.eps_1.begin(), 1, m.size() - 1);
+    const double t = (eps - m.eps_1[i - 1]) / (m.eps_1[i] - m.eps_1[i - 1]);
+    const double q0 = m.sigma_1[i - 1] - m.sigma_3[i - 1], q1 = m.sigma_1[i] - m.sigma_3[i];
+    return q0 + t * (q1 - q0);
+  };
+  for (std::size_t k = 0; k < 2; ++k) {
+    const LoopIndices& l = s.loops[k];
+    const double q_top = s.sigma_1[l.unload_begin] - s.sigma_3[l.unload_begin];
+    double drop = 0.0;
+    for (std::size_t i = l.unload_begin + 1; i <= l.unload_begin + 3; ++i)
+      drop = std::max(drop, q_top - (s.sigma_1[i] - s.sigma_3[i]));
+    double over = -1e300;
+    for (std::size_t i = l.reload_end; i < std::min(s.size(), l.reload_end + 40); ++i)
+      over = std::max(over, s.sigma_1[i] - s.sigma_3[i] - q_at(mono.series, s.eps_1[i]));
+    EXPECT_LT(drop, 0.05e6) << "loop " << k;
+    EXPECT_LT(over, 0.1e6) << "loop " << k;
+    std::printf("loop %zu: drop at the reversal %.3f MPa, above the monotonic curve after it "
+                "%.3f MPa\n", k, drop / 1e6, over / 1e6);
+  }
+}
+
 // Reference: io::ConfigError lists every problem with its path. A modulus without its unit
 // and a porosity outside (0.05, 0.6) are both reported, in one error.
 TEST(TriaxialProtocol, BadSceneOverridesReportEveryPath) {

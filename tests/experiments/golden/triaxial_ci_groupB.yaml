@@ -4,9 +4,9 @@
 build: "gcc 12.2.0, NDEBUG, FMA, AVX2, AVX512F, glibc 2.36, AMD EPYC"
 balls: 567
 bonds_installed: 1960
-steps: 14944
+steps: 18446
 loops: 2
-q_f: 2927730.9352779496          # Pa
-eps_v_end: -0.10797974099613705
-sigma_3_final: 800905.06458783348  # Pa, last shearing sample
-G_mean: 103168616.92542899       # Pa, mean over the loops
+q_f: 2926358.6480999319          # Pa
+eps_v_end: -0.10854171839151067
+sigma_3_final: 800058.63209708757  # Pa, last shearing sample
+G_mean: 96710856.605874091       # Pa, mean over the loops

@@ -26,6 +26,10 @@ struct PlaneWall {
   Vec3 point;            // a point on the plane
   Vec3 normal{0, 0, 1};  // unit, pointing into the specimen
   double speed = 0.0;    // prescribed velocity along the normal (m/s), positive inward
+  // A change of prescribed speed spread over time: with accel > 0 (m/s^2) and the servo off,
+  // each step moves speed toward target_speed by at most accel dt. 0: speed is used as set.
+  double target_speed = 0.0;
+  double accel = 0.0;
   LinearLaw law;
   Servo servo;
   double area = 0.0;  // m^2 for the stress; 0 means "pi R^2 of the cylinder" when one exists

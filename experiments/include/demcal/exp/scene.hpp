@@ -91,6 +91,15 @@ struct Protocol {
   // 2-3 % of 0.05); at 0.2 MPa the unload ended after one sample with 1 (no G). 0.1 made the
   // ci tests with loops 0-50 % longer (0.4-0.5 s -> 0.5-0.7 s at 0.8-1.6 MPa).
   double cycle_speed_fraction = 0.1;
+  // At a loop's start and end the platens change speed over the time they take to shear this
+  // axial strain at the shearing speed (a constant acceleration), not at once; 0: at once.
+  // Measured (session 19, ci group B, seeds 1-3, 0.8 and 1.6 MPa): at once, the reversal
+  // dropped q by 0.11-0.19 MPa within one sample and the return to the shearing speed threw q
+  // 0.17-0.37 MPa above the same specimen's test without loops; over 0.25 % strain 0.03-0.13
+  // MPa above, over 0.5 % 0.001-0.044 MPa with no drop. The loop G moved by -5 to -1 % (within
+  // the seed spread). While slowing down the platens still compress, so a loop reverses about
+  // a quarter of this strain past the q that starts it.
+  double cycle_ramp_strain = 0.005;
   double consolidation_tolerance = 0.005;  // relative sigma_3 error
   double consolidation_ufr = 0.01;         // unbalanced-force ratio to accept consolidation
   long consolidation_max_steps = 400000;   // the run stops if consolidation takes longer
