@@ -44,8 +44,8 @@ settings:
   - label: damping 0.85
     level: ci
     set: {numerics.local_damping: "0.85"}
-  # The loops' platen speed (default 0.1 of the shearing speed): at the shearing speed the
-  # loop G is the reversal's transient (session 19), and half the default for convergence.
+  # The loops' platen speed (default 0.1 of the shearing speed): at the shearing speed (the
+  # ramp of protocol.cycle_ramp_strain still on), and half the default for convergence.
   - label: loops at 1
     level: ci
     set: {protocol.cycle_speed_fraction: "1"}
