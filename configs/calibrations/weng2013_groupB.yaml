@@ -16,8 +16,10 @@ parameters:
   - {path: materials.ball_ball.bond.effective_modulus, name: bond_E_star, lower: 0.05 MPa,
      upper: 5 MPa, start: 0.35 MPa, scale: log}
 # The envelope (q_f at five pressures) and the strain at failure. G is not fitted at ci
-# fidelity: the loop G there moved tenfold with the loop amplitude and scatters by tens of
-# percent between seeds (measured), so it is reported beside its target, not fitted. Measured
+# fidelity: its loop G is about 40 % below standard's for the same parameters (fidelity study,
+# session 19), so a fit would raise E* to make up for the small specimen. (Before session 19
+# the loops measured the speed reversal's transient, tenfold too stiff and scattered by tens of
+# percent between seeds.) It is reported beside its target, not fitted. Measured
 # alternatives within the 15-minute budget: E* and porosity free too with G weighted 1, Ceres
 # stalled at objective 500; E* free with G and eps_1_f weighted 0.2, at 34. Free them at a
 # higher fidelity (entries below).
