@@ -206,13 +206,12 @@ TriaxialResult run_triaxial(const Scene& scene, const TriaxialRequest& req,
     const double ramp_accel =
         pr.cycle_ramp_strain > 0.0 ? v_platen * v_platen / (0.5 * h0 * pr.cycle_ramp_strain) : 0.0;
     auto set_platens = [&](double sign) {
-      for (int k = 0; k < 2; ++k) {
-        dem::PlaneWall& p = w.planes[static_cast<std::size_t>(k)];
+      for (dem::PlaneWall* p : {&w.planes[0], &w.planes[1]}) {
         if (ramp_accel > 0.0) {
-          p.target_speed = sign * v_platen;
-          p.accel = ramp_accel;
+          p->target_speed = sign * v_platen;
+          p->accel = ramp_accel;
         } else {
-          p.speed = sign * v_platen;
+          p->speed = sign * v_platen;
         }
       }
     };

@@ -7,8 +7,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <vector>
 
 #include "demcal/exp/analysis/elastic_moduli.hpp"
+#include "demcal/exp/analysis/stress_strain.hpp"
 #include "demcal/io/diagnostics.hpp"
 #include "test_triaxial_helpers.hpp"
 
@@ -110,22 +112,23 @@ TEST(TriaxialProtocol, LoopsRejoinTheMonotonicCurveWithoutAJump) {
   ASSERT_TRUE(mono.ok) << mono.failure;
   const TriaxialSeries& s = loops.series;
   ASSERT_EQ(s.loops.size(), 2u);
-  auto q_at = [](const TriaxialSeries& m, double eps) {  // the monotonic q, interpolated
-    const auto it = std::lower_bound(m.eps_1.begin(), m.eps_1.end(), eps);
-    const std::size_t i = std::clamp<std::size_t>(it - m.eps_1.begin(), 1, m.size() - 1);
-    const double t = (eps - m.eps_1[i - 1]) / (m.eps_1[i] - m.eps_1[i - 1]);
-    const double q0 = m.sigma_1[i - 1] - m.sigma_3[i - 1], q1 = m.sigma_1[i] - m.sigma_3[i];
-    return q0 + t * (q1 - q0);
+  const std::vector<double> q = analysis::deviator_stress(s);
+  const std::vector<double> q_mono = analysis::deviator_stress(mono.series);
+  auto q_mono_at = [&](double eps) {  // the monotonic q, interpolated in eps_1
+    const std::vector<double>& e = mono.series.eps_1;
+    const auto it = std::lower_bound(e.begin(), e.end(), eps);
+    const std::size_t i = std::clamp<std::size_t>(it - e.begin(), 1, e.size() - 1);
+    const double t = (eps - e[i - 1]) / (e[i] - e[i - 1]);
+    return q_mono[i - 1] + t * (q_mono[i] - q_mono[i - 1]);
   };
   for (std::size_t k = 0; k < 2; ++k) {
     const LoopIndices& l = s.loops[k];
-    const double q_top = s.sigma_1[l.unload_begin] - s.sigma_3[l.unload_begin];
     double drop = 0.0;
     for (std::size_t i = l.unload_begin + 1; i <= l.unload_begin + 3; ++i)
-      drop = std::max(drop, q_top - (s.sigma_1[i] - s.sigma_3[i]));
+      drop = std::max(drop, q[l.unload_begin] - q[i]);
     double over = -1e300;
     for (std::size_t i = l.reload_end; i < std::min(s.size(), l.reload_end + 40); ++i)
-      over = std::max(over, s.sigma_1[i] - s.sigma_3[i] - q_at(mono.series, s.eps_1[i]));
+      over = std::max(over, q[i] - q_mono_at(s.eps_1[i]));
     EXPECT_LT(drop, 0.05e6) << "loop " << k;
     EXPECT_LT(over, 0.1e6) << "loop " << k;
     std::printf("loop %zu: drop at the reversal %.3f MPa, above the monotonic curve after it "
