@@ -646,13 +646,11 @@ template <bool Bonds>
     jj[k] = C.j[cc[k]];
   }
   V3 pi, pj, vi, vj, oi, oj;
-  VD ri, rj, pad;
+  VD ri, rj;
   gather4(x.kp, ii, 4, pi.x, pi.y, pi.z, ri);
   gather4(x.kp, jj, 4, pj.x, pj.y, pj.z, rj);
-  gather4(x.kv, ii, 8, vi.x, vi.y, vi.z, pad);
-  gather4(x.kv, jj, 8, vj.x, vj.y, vj.z, pad);
-  gather4(x.kv + 4, ii, 8, oi.x, oi.y, oi.z, pad);
-  gather4(x.kv + 4, jj, 8, oj.x, oj.y, oj.z, pad);
+  gather_rows8(x.kv, ii, vi.x, vi.y, vi.z, oi.x, oi.y, oi.z);
+  gather_rows8(x.kv, jj, vj.x, vj.y, vj.z, oj.x, oj.y, oj.z);
   const V3 d = pj - pi;
   const V3 vrel = vj - vi;
   const V3 v = gather3(C.shear.data(), cc);
@@ -811,11 +809,19 @@ inline std::size_t contact_slots(BallContacts& C, std::size_t c0, std::size_t c1
     const std::size_t first = na;
     for (std::size_t c = b0; c < b1; c += kLanes) {
       const std::size_t m = std::min(kLanes, b1 - c);
-      std::uint32_t ii[kLanes], jj[kLanes];
-      for (std::size_t k = 0; k < kLanes; ++k) {
-        const std::size_t s = c + (k < m ? k : m - 1);
-        ii[k] = C.i[s];
-        jj[k] = C.j[s];
+      // A full lane group reads its slots' bodies in place; a last, shorter one repeats its
+      // last slot in the spare lanes.
+      const std::uint32_t* ii = C.i.data() + c;
+      const std::uint32_t* jj = C.j.data() + c;
+      std::uint32_t ii_part[kLanes], jj_part[kLanes];
+      if (m < kLanes) {
+        for (std::size_t k = 0; k < kLanes; ++k) {
+          const std::size_t s = c + (k < m ? k : m - 1);
+          ii_part[k] = C.i[s];
+          jj_part[k] = C.j[s];
+        }
+        ii = ii_part;
+        jj = jj_part;
       }
       V3 pi, pj;
       VD ri, rj;
@@ -837,17 +843,27 @@ inline std::size_t contact_slots(BallContacts& C, std::size_t c0, std::size_t c1
         // keeps the branch (the else arm).
         unsigned lst = 0;
         for (std::size_t k = 0; k < m; ++k) lst |= static_cast<unsigned>(touch[k]) << k;
-        const VD fnv = lanes([&](std::size_t k) { return C.fn[c + (k < m ? k : m - 1)]; });
+        const VD fnv =
+            m == kLanes ? VD(C.fn.data() + c, std::experimental::element_aligned)
+                        : lanes([&](std::size_t k) { return C.fn[c + (k < m ? k : m - 1)]; });
         const VM livem = fnv != VD(0.0);
         unsigned live = 0;
         for (std::size_t k = 0; k < m; ++k) live |= static_cast<unsigned>(livem[k]) << k;
-        for (std::size_t k = 0; k < m; ++k) {
-          const unsigned bit = lst >> k & 1u;
-          listed[c + k] = static_cast<std::uint8_t>(bit);
-          act[na] = static_cast<std::uint32_t>(c + k);
-          na += bit;
-          __builtin_prefetch(x.kv + 8 * static_cast<std::size_t>(jj[k]));
+        if (m == kLanes) {
+          // The whole group's list entries and flags at once (full groups only: the stores
+          // write kLanes entries, which a full group's part of act and listed has room for).
+          store_listed(lst, static_cast<std::uint32_t>(c), act + na, listed + c);
+          na += static_cast<std::size_t>(__builtin_popcount(lst));
+        } else {
+          for (std::size_t k = 0; k < m; ++k) {
+            const unsigned bit = lst >> k & 1u;
+            listed[c + k] = static_cast<std::uint8_t>(bit);
+            act[na] = static_cast<std::uint32_t>(c + k);
+            na += bit;
+          }
         }
+        for (std::size_t k = 0; k < m; ++k)
+          __builtin_prefetch(x.kv + 8 * static_cast<std::size_t>(jj[k]));
         __builtin_prefetch(x.kv + 8 * static_cast<std::size_t>(ii[0]));
         for (unsigned clear = live & ~lst; clear != 0; clear &= clear - 1) {
           const std::size_t s = c + static_cast<std::size_t>(__builtin_ctz(clear));

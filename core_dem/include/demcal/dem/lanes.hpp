@@ -172,6 +172,71 @@ template <class F>
   d = gather(base + 3, idx, stride);
 }
 
+// Two records of four per 8-double row (the velocity records: v, pad, omega, pad): a, b, c
+// from elements 0-2 and d, e, f from 4-6 of each lane's row. With AVX-512 one 64-byte load
+// per row and an 8 x 8 transpose without the pads' outputs (20 shuffles), instead of two
+// gather4 (16 half-row loads and 24 shuffles); otherwise two gather4. Loads only: the same
+// values either way.
+[[gnu::always_inline]] inline void gather_rows8(const double* base, const std::uint32_t* idx,
+                                                VD& a, VD& b, VD& c, VD& d, VD& e, VD& f) {
+#if defined(__AVX512F__)
+  if constexpr (kLanes == 8) {
+    auto row = [&](std::size_t k) {
+      return _mm512_loadu_pd(base + 8 * static_cast<std::size_t>(idx[k]));
+    };
+    const __m512d r0 = row(0), r1 = row(1), r2 = row(2), r3 = row(3);
+    const __m512d r4 = row(4), r5 = row(5), r6 = row(6), r7 = row(7);
+    // t0 = r0[0] r1[0] r0[2] r1[2] r0[4] r1[4] r0[6] r1[6], t1 the odd elements; and so on.
+    const __m512d t0 = _mm512_unpacklo_pd(r0, r1), t1 = _mm512_unpackhi_pd(r0, r1);
+    const __m512d t2 = _mm512_unpacklo_pd(r2, r3), t3 = _mm512_unpackhi_pd(r2, r3);
+    const __m512d t4 = _mm512_unpacklo_pd(r4, r5), t5 = _mm512_unpackhi_pd(r4, r5);
+    const __m512d t6 = _mm512_unpacklo_pd(r6, r7), t7 = _mm512_unpackhi_pd(r6, r7);
+    // u0 = elements 0 and 4 of rows 0-3, u1 elements 2 and 6, u2 elements 1 and 5 (the
+    // odd 3 and 7 are the pads); u4-u6 the same for rows 4-7.
+    const __m512d u0 = _mm512_shuffle_f64x2(t0, t2, 0x88), u1 = _mm512_shuffle_f64x2(t0, t2, 0xDD);
+    const __m512d u2 = _mm512_shuffle_f64x2(t1, t3, 0x88);
+    const __m512d u4 = _mm512_shuffle_f64x2(t4, t6, 0x88), u5 = _mm512_shuffle_f64x2(t4, t6, 0xDD);
+    const __m512d u6 = _mm512_shuffle_f64x2(t5, t7, 0x88);
+    a = VD(_mm512_shuffle_f64x2(u0, u4, 0x88));
+    d = VD(_mm512_shuffle_f64x2(u0, u4, 0xDD));
+    b = VD(_mm512_shuffle_f64x2(u2, u6, 0x88));
+    e = VD(_mm512_shuffle_f64x2(u2, u6, 0xDD));
+    c = VD(_mm512_shuffle_f64x2(u1, u5, 0x88));
+    f = VD(_mm512_shuffle_f64x2(u1, u5, 0xDD));
+    return;
+  }
+#endif
+  VD pad;
+  gather4(base, idx, 8, a, b, c, pad);
+  gather4(base + 4, idx, 8, d, e, f, pad);
+}
+
+// A full lane group's listing: the slots c + k whose bit k is set in mask, in order, at
+// act[0, popcount(mask)), and listed[k] = bit k for k < kLanes. Writes kLanes entries of act
+// and of listed. With AVX-512 a compress of the slot numbers and a byte spread of the mask;
+// otherwise lane by lane.
+[[gnu::always_inline]] inline void store_listed(unsigned mask, std::uint32_t c, std::uint32_t* act,
+                                                std::uint8_t* listed) {
+#if defined(__AVX512F__) && defined(__AVX512VL__) && defined(__BMI2__)
+  if constexpr (kLanes == 8) {
+    const __m256i slots = _mm256_add_epi32(_mm256_set1_epi32(static_cast<int>(c)),
+                                           _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7));
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(act),
+                        _mm256_maskz_compress_epi32(static_cast<__mmask8>(mask), slots));
+    const unsigned long long bytes = _pdep_u64(mask, 0x0101010101010101ULL);
+    __builtin_memcpy(listed, &bytes, 8);
+    return;
+  }
+#endif
+  std::size_t na = 0;
+  for (std::size_t k = 0; k < kLanes; ++k) {
+    const unsigned bit = mask >> k & 1u;
+    listed[k] = static_cast<std::uint8_t>(bit);
+    act[na] = c + static_cast<std::uint32_t>(k);
+    na += bit;
+  }
+}
+
 template <class T>
 [[gnu::always_inline]] inline VD gather_from(const std::vector<T>& v, const std::uint32_t* idx) {
   return lanes([&](std::size_t k) { return static_cast<double>(v[idx[k]]); });
