@@ -9,8 +9,12 @@
 #
 # usage: bench/peers/run_peers.sh [--install] [--sizes "5k 20k"] [--reps 3] [--cores "1 2"]
 #                                 [--engines "demcal lammps liggghts"] [--out DIR] [--quick]
+#                                 [--pin CPU]
 #   --install   apt-get install Debian's lammps, liggghts and openmpi-bin first (needs root)
 #   --quick     2,000 timed steps at every size, 1 repetition (a check that everything runs)
+#   --pin CPU   run every 1-core run on that CPU (taskset): a VM's vCPUs may differ in speed
+#               (session 20: cpu 1 ran the 5k bench 45 % slower than cpu 0), which otherwise
+#               lands on whichever engine the scheduler puts there
 # Environment: DEM_BENCH (the dem_bench binary; default build/bench/bin/dem_bench),
 #              TOL (stress agreement, default 0.03).
 # 2-core runs: LAMMPS/LIGGGHTS as 2 MPI ranks (mpirun --bind-to core, spatial decomposition),
@@ -21,7 +25,7 @@ here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
 cmdline="$0 $*"
 install=0; sizes="5k 20k"; reps=3; cores="1 2"; engines="demcal lammps liggghts"
-out="$root/build/bench/peers"; quick=0
+out="$root/build/bench/peers"; quick=0; pin=""
 while [ $# -gt 0 ]; do
   case $1 in
     --install) install=1 ;;
@@ -31,7 +35,8 @@ while [ $# -gt 0 ]; do
     --engines) engines=$2; shift ;;
     --out) out=$2; shift ;;
     --quick) quick=1; reps=1 ;;
-    -h|--help) sed -n '2,17p' "$0"; exit 0 ;;
+    --pin) pin=$2; shift ;;
+    -h|--help) sed -n '2,21p' "$0"; exit 0 ;;
     *) echo "unknown option $1" >&2; exit 2 ;;
   esac
   shift
@@ -67,6 +72,7 @@ MPIRUN="mpirun --allow-run-as-root --bind-to core --oversubscribe"
   command -v liggghts >/dev/null && echo "liggghts $(dpkg-query -W -f='${Version}' liggghts 2>/dev/null)"
   echo "command $cmdline"
   echo "OMP_WAIT_POLICY ${OMP_WAIT_POLICY:-unset (libgomp default)}"
+  echo "pin ${pin:-none (1-core runs go where the scheduler puts them)}"
   # How long a cache line takes between the two cores (the 2-thread runs depend on it, and a
   # VM's vCPUs may be moved: 84 or 190 ns on the same host type, profile.md session 17).
   handoff=$(dirname "$DEM_BENCH")/core_handoff
@@ -87,16 +93,18 @@ for rep in $(seq 1 "$reps"); do
       for e in $engines; do
         base="$out/runs/${e}_${tag}_np${np}_r${rep}"
         printf '=== %-9s %-4s cores %s rep %s  %s  load %s\n' "$e" "$tag" "$np" "$rep" "$(date +%T)" "$(cut -d' ' -f1 /proc/loadavg)"
-        echo "load1 $(cut -d' ' -f1 /proc/loadavg) steps $steps" > "$base.meta"
+        echo "load1 $(cut -d' ' -f1 /proc/loadavg) steps $steps pin ${pin:-none}" > "$base.meta"
+        on=()
+        [ -n "$pin" ] && [ "$np" = 1 ] && on=(taskset -c "$pin")
         case $e in
           demcal)
-            "$DEM_BENCH" --pack "$root/bench/data/pack$tag.txt" --models linear --sort morton \
+            "${on[@]}" "$DEM_BENCH" --pack "$root/bench/data/pack$tag.txt" --models linear --sort morton \
               --threads "$np" --reps 1 --warmup $NWARM --steps "$steps" --sample-every $SAMPLE > "$base.out" 2>&1 ;;
           lammps)
-            $MPIRUN -np "$np" lmp -in "$here/scene_lammps.in" -var dir "$out/inputs" -var tag "$tag" \
+            "${on[@]}" $MPIRUN -np "$np" lmp -in "$here/scene_lammps.in" -var dir "$out/inputs" -var tag "$tag" \
               -var nsteps "$steps" -var nwarm $NWARM -var sample $SAMPLE -log none > "$base.out" 2>&1 ;;
           liggghts)
-            $MPIRUN -np "$np" liggghts -in "$here/scene_liggghts.in" -var dir "$out/inputs" -var tag "$tag" \
+            "${on[@]}" $MPIRUN -np "$np" liggghts -in "$here/scene_liggghts.in" -var dir "$out/inputs" -var tag "$tag" \
               -var nsteps "$steps" -var nwarm $NWARM -var sample $SAMPLE -log none > "$base.out" 2>&1 ;;
         esac
         echo "    rc=$?"
