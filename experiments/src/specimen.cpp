@@ -303,7 +303,7 @@ std::shared_ptr<const Specimen> generate_specimen(const Scene& scene,
   // Deep overlaps: at wide gradings a matrix ball can end up wedged between gravel (measured
   // at the standard level: 261 pairs above 0.4 of the smaller radius, the deepest 0.71, and
   // the shearing guard then stops the test). Frictionless cycles let the packing rearrange
-  // around them; a packing without such pairs (the ci level: deepest 0.27) is not touched.
+  // around them; a packing without such pairs, and not jammed (below), is not touched.
   auto deepest_overlap = [&w] {
     double worst = 0.0;
     const dem::BallContacts& c = w.contacts();
@@ -314,12 +314,34 @@ std::shared_ptr<const Specimen> generate_specimen(const Scene& scene,
     }
     return worst;
   };
-  constexpr double kDeep = 0.3;
-  if (deepest_overlap() > kDeep) {
+  // The mean overlap per touching pair, as a fraction of the smaller radius.
+  auto mean_overlap = [&w] {
+    double sum_ratio = 0.0;
+    long touching = 0;
+    const dem::BallContacts& c = w.contacts();
+    for (std::size_t k = 0; k < c.size(); ++k) {
+      const double ri = w.bodies.radius[c.i[k]], rj = w.bodies.radius[c.j[k]];
+      const double ov = ri + rj - dem::norm(w.bodies.pos[c.j[k]] - w.bodies.pos[c.i[k]]);
+      if (ov > 0) {
+        sum_ratio += ov / std::min(ri, rj);
+        ++touching;
+      }
+    }
+    return touching ? sum_ratio / static_cast<double>(touching) : 0.0;
+  };
+  // Jammed: no pair that deep, but every pair pressed hard. At ci, 3 of 48 seeds grew into
+  // such a packing (mean overlap 9.5-9.8 % of the radius against 3.5-4.0 % for the others,
+  // which the deep pairs had sent through the frictionless cycles). Consolidation then
+  // releases that overlap, the specimen comes out loose, and it sheared without a peak to
+  // q 3.5 MPa at 1.6 MPa against 4.9-6.0 for every other seed (session 20, fidelity_seeds).
+  // The same cycles bring such a packing back among the others.
+  constexpr double kDeep = 0.3, kJammed = 0.05;
+  auto needs_cycles = [&] { return deepest_overlap() > kDeep || mean_overlap() > kJammed; };
+  if (needs_cycles()) {
     dem::LinearLaw frictionless = w.ball_law;
     frictionless.friction = 0.0;
     w.set_ball_law(frictionless);
-    for (int round = 0; round < 10 && deepest_overlap() > kDeep; ++round) {
+    for (int round = 0; round < 10 && needs_cycles(); ++round) {
       advance(2000);
       if (progress)
         progress({"rearrange", w.step_count(), w.rebuilds(), w.unbalanced_force_ratio()});
@@ -361,18 +383,7 @@ std::shared_ptr<const Specimen> generate_specimen(const Scene& scene,
     }
   }
   // Overlap check: the porosity may be below what this grading packs to without overlaps.
-  double sum_ratio = 0.0;
-  long touching = 0;
-  const dem::BallContacts& c = w.contacts();
-  for (std::size_t k = 0; k < c.size(); ++k) {
-    const double ri = w.bodies.radius[c.i[k]], rj = w.bodies.radius[c.j[k]];
-    const double ov = ri + rj - dem::norm(w.bodies.pos[c.j[k]] - w.bodies.pos[c.i[k]]);
-    if (ov > 0) {
-      sum_ratio += ov / std::min(ri, rj);
-      ++touching;
-    }
-  }
-  spec->mean_overlap_ratio = touching ? sum_ratio / static_cast<double>(touching) : 0.0;
+  spec->mean_overlap_ratio = mean_overlap();
   spec->wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
   if (spec->mean_overlap_ratio > 0.1) {

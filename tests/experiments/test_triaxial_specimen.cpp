@@ -128,6 +128,21 @@ TEST(TriaxialSpecimen, PorosityWithinHalfAPercentAndBallsInsideTheCylinder) {
       spec->pos.size(), porosity, target, 100 * worst, 100 * spec->mean_overlap_ratio);
 }
 
+// Reference: the other seeds' packings at ci, whose mean ball-ball overlap is 3.5-4.0 % of the
+// radius (45 of seeds 1-48, session 20). Seeds 10, 44 and 47 used to grow into a jammed
+// packing (9.5-9.8 %, no pair deep enough for the frictionless cycles) that came out loose
+// after consolidation and sheared without a peak to half the others' q_f at 1.6 MPa.
+TEST(TriaxialSpecimen, NoCiSeedIsLeftJammedByTheGeneration) {
+  for (const char* seed : {"10", "44", "47"}) {
+    const Scene scene = testing::group_b({{"numerics.seed", seed}});
+    const auto spec = generate_specimen(scene);
+    EXPECT_LT(spec->mean_overlap_ratio, 0.05) << "seed " << seed;
+    EXPECT_GT(spec->mean_overlap_ratio, 0.02) << "seed " << seed;  // still as dense as the rest
+    std::printf("ci seed %s: mean ball-ball overlap %.2f %% of the radius\n", seed,
+                100 * spec->mean_overlap_ratio);
+  }
+}
+
 // Reference: the paper's full-scale specimen, 194,232 balls at porosity 0.20 (DESIGN.md §5),
 // from the grading alone (no DEM run). Prints every level's sampled and expected count.
 TEST(TriaxialSpecimen, FullScaleGradingGivesThePapersBallCount) {
