@@ -1,6 +1,8 @@
 // The rotation of stored tangential vectors into the new contact plane. References: the
 // exact formula (project onto the plane, twist, rescale by sqrt(|v|^2 / |t|^2) with a unit
 // normal) and its invariants (the result lies in the plane and keeps the stored magnitude).
+// Also the lane-wise loads and listing of the contact kernel (lanes.hpp), against element-by-
+// element reads.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -107,6 +109,45 @@ TEST(ShearRotation, LaneFormMatchesTheScalarBitwise) {
     }
   }
   EXPECT_GT(exact_branch, 500);  // the exact formula's arm is exercised, not only the series
+}
+
+// Reference: the records read element by element. gather_rows8 gives elements 0-2 and 4-6 of
+// each lane's 8-double row (the kernel's velocity records), whatever the row order.
+TEST(LaneLoads, RowGatherEqualsElementReads) {
+  using namespace lanewise;
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<double> rows(8 * 64);
+  for (double& x : rows) x = u(rng);
+  std::uniform_int_distribution<std::uint32_t> pick(0, 63);
+  for (int trial = 0; trial < 200; ++trial) {
+    std::uint32_t idx[kLanes];
+    for (std::size_t k = 0; k < kLanes; ++k) idx[k] = pick(rng);
+    VD out[6];
+    gather_rows8(rows.data(), idx, out[0], out[1], out[2], out[3], out[4], out[5]);
+    for (std::size_t k = 0; k < kLanes; ++k)
+      for (std::size_t e = 0; e < 6; ++e)
+        EXPECT_EQ(out[e][k], rows[8 * idx[k] + (e < 3 ? e : e + 1)]) << "lane " << k << " output " << e;
+  }
+}
+
+// Reference: the lane-by-lane listing it replaces. For every mask of a full lane group,
+// store_listed puts the set lanes' slot numbers first, in order, and a 0/1 flag per lane.
+TEST(LaneLoads, ListingOfAFullGroupEqualsTheLaneByLaneListing) {
+  using namespace lanewise;
+  for (unsigned mask = 0; mask < (1u << kLanes); ++mask) {
+    std::uint32_t act[kLanes], want_act[kLanes];
+    std::uint8_t listed[kLanes], want_listed[kLanes];
+    std::size_t n = 0;
+    for (std::size_t k = 0; k < kLanes; ++k) {
+      want_listed[k] = static_cast<std::uint8_t>(mask >> k & 1u);
+      if (mask >> k & 1u) want_act[n++] = 1000 + static_cast<std::uint32_t>(k);
+    }
+    store_listed(mask, 1000, act, listed);
+    for (std::size_t k = 0; k < n; ++k) EXPECT_EQ(act[k], want_act[k]) << "mask " << mask;
+    for (std::size_t k = 0; k < kLanes; ++k) EXPECT_EQ(listed[k], want_listed[k]) << "mask " << mask;
+    EXPECT_EQ(static_cast<std::size_t>(__builtin_popcount(mask)), n);
+  }
 }
 
 }  // namespace
