@@ -10,21 +10,22 @@
 #include <vector>
 
 #if defined(__GNUC__) && !defined(__clang__)
-// GCC 12 reports its own AVX-512 intrinsics' placeholder operands as maybe-uninitialized
-// (a false positive inside the header): silenced for that header only.
+// GCC 12 reports its own AVX-512 intrinsics' placeholder operands as maybe-uninitialized, or
+// (the unpacks of gather_rows8 inlined into a test) uninitialized: false positives inside the
+// headers, silenced for those headers only.
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#pragma GCC diagnostic ignored "-Wuninitialized"
 #endif
 #include <experimental/simd>
+#if defined(__AVX__)
+#include <immintrin.h>
+#endif
 #if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic pop
 #endif
 
 #include "demcal/dem/vec3.hpp"
-
-#if defined(__AVX__)
-#include <immintrin.h>
-#endif
 
 namespace demcal::dem::lanewise {
 
