@@ -304,30 +304,26 @@ std::shared_ptr<const Specimen> generate_specimen(const Scene& scene,
   // at the standard level: 261 pairs above 0.4 of the smaller radius, the deepest 0.71, and
   // the shearing guard then stops the test). Frictionless cycles let the packing rearrange
   // around them; a packing without such pairs, and not jammed (below), is not touched.
-  auto deepest_overlap = [&w] {
-    double worst = 0.0;
-    const dem::BallContacts& c = w.contacts();
-    for (std::size_t k = 0; k < c.size(); ++k) {
-      const double ri = w.bodies.radius[c.i[k]], rj = w.bodies.radius[c.j[k]];
-      const double ov = ri + rj - dem::norm(w.bodies.pos[c.j[k]] - w.bodies.pos[c.i[k]]);
-      worst = std::max(worst, ov / std::min(ri, rj));
-    }
-    return worst;
+  // The deepest overlap and the mean over touching pairs, as fractions of the smaller radius.
+  struct Overlaps {
+    double deepest = 0.0, mean = 0.0;
   };
-  // The mean overlap per touching pair, as a fraction of the smaller radius.
-  auto mean_overlap = [&w] {
+  auto overlaps = [&w] {
+    Overlaps o;
     double sum_ratio = 0.0;
     long touching = 0;
     const dem::BallContacts& c = w.contacts();
     for (std::size_t k = 0; k < c.size(); ++k) {
       const double ri = w.bodies.radius[c.i[k]], rj = w.bodies.radius[c.j[k]];
       const double ov = ri + rj - dem::norm(w.bodies.pos[c.j[k]] - w.bodies.pos[c.i[k]]);
+      o.deepest = std::max(o.deepest, ov / std::min(ri, rj));
       if (ov > 0) {
         sum_ratio += ov / std::min(ri, rj);
         ++touching;
       }
     }
-    return touching ? sum_ratio / static_cast<double>(touching) : 0.0;
+    o.mean = touching ? sum_ratio / static_cast<double>(touching) : 0.0;
+    return o;
   };
   // Jammed: no pair that deep, but every pair pressed hard. At ci, 3 of 48 seeds grew into
   // such a packing (mean overlap 9.5-9.8 % of the radius against 3.5-4.0 % for the others,
@@ -336,7 +332,10 @@ std::shared_ptr<const Specimen> generate_specimen(const Scene& scene,
   // q 3.5 MPa at 1.6 MPa against 4.9-6.0 for every other seed (session 20, fidelity_seeds).
   // The same cycles bring such a packing back among the others.
   constexpr double kDeep = 0.3, kJammed = 0.05;
-  auto needs_cycles = [&] { return deepest_overlap() > kDeep || mean_overlap() > kJammed; };
+  auto needs_cycles = [&] {
+    const Overlaps o = overlaps();
+    return o.deepest > kDeep || o.mean > kJammed;
+  };
   if (needs_cycles()) {
     dem::LinearLaw frictionless = w.ball_law;
     frictionless.friction = 0.0;
@@ -383,7 +382,7 @@ std::shared_ptr<const Specimen> generate_specimen(const Scene& scene,
     }
   }
   // Overlap check: the porosity may be below what this grading packs to without overlaps.
-  spec->mean_overlap_ratio = mean_overlap();
+  spec->mean_overlap_ratio = overlaps().mean;
   spec->wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
   if (spec->mean_overlap_ratio > 0.1) {
