@@ -2,7 +2,8 @@
 # each ci setting 6 seeds, and ci's seed-to-seed sd of c (about 16 kPa) leaves its mean
 # uncertain by about 7 kPa, as much as the 10 kPa goal itself. Here the ci default and the two
 # neighbours closest to the goal get 48 seeds each (their means to about 2.5 kPa), and the
-# reference 6 (about 2 kPa). Same scene, pressures and loops as fidelity.yaml.
+# reference 6 (about 2 kPa), and two denser ci specimens. Same scene, pressures and loops as
+# fidelity.yaml.
 #
 #   build/release/bin/fidelity_study --study configs/studies/fidelity_seeds.yaml --out DIR \
 #       [--only-reference | --reference-csv REF_DIR/runs.csv]
@@ -26,3 +27,11 @@ settings:
   - label: damping 0.85
     level: ci
     set: {numerics.local_damping: "0.85"}
+  # A denser ci specimen (the scene's porosity 0.20 is 0.36 at ci, 0.19 is 0.352, 0.18 is
+  # 0.344): does the density take the c error away?
+  - label: porosity 0.19
+    level: ci
+    set: {specimen.porosity: "0.19"}
+  - label: porosity 0.18
+    level: ci
+    set: {specimen.porosity: "0.18"}
