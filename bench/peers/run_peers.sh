@@ -41,6 +41,9 @@ while [ $# -gt 0 ]; do
   esac
   shift
 done
+if [ -n "$pin" ] && ! { [[ $pin =~ ^[0-9]+$ ]] && [ "$pin" -lt "$(nproc)" ]; }; then
+  echo "run_peers.sh: --pin $pin: expected a CPU number from 0 to $(( $(nproc) - 1 ))" >&2; exit 2
+fi
 DEM_BENCH=${DEM_BENCH:-$root/build/bench/bin/dem_bench}
 TOL=${TOL:-0.03}
 NWARM=1000
