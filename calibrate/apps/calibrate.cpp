@@ -39,7 +39,7 @@ struct UsageError : std::runtime_error {
 };
 
 const char* kUsage =
-    "usage: calibrate --target NAME [--config FILE] [--fidelity ci|fast|standard|high|full]\n"
+    "usage: calibrate --target NAME [--config FILE] [--fidelity ci|calib|fast|standard|high|full]\n"
     "                 [--seed N] [--out DIR] [--budget N] [--wall-time SECONDS]\n"
     "                 [--optimizer ceres|bobyqa|sbplx|crs2|direct_l] [--model dem|fake]\n"
     "                 [--threads N] [--quiet] [--check] [--no-report]\n"

@@ -90,6 +90,29 @@ TEST(TriaxialSpecimen, GroupBRunInstallsBonds) {
               res.summary.bonds_installed);
 }
 
+// Reference: the same run with the product gap given directly. A level's bond-gap scale
+// multiplies the scene's gap before the bonds go in: calib (scale 1.5) with the scene's 0.5 mm
+// installs exactly the bonds of scale 1 with 0.5 mm x 1.5, and more than scale 1 with 0.5 mm.
+TEST(TriaxialSpecimen, LevelBondGapScaleWidensTheScenesGap) {
+  const Scene calib = testing::group_b(
+      {{"specimen.fidelity", "calib"}, {"protocol.max_axial_strain", "0.0005"}});
+  ASSERT_EQ(calib.specimen.fidelity.bond_gap_scale, 1.5);
+  const auto spec = testing::cached_specimen(calib);
+  Scene direct = calib;
+  direct.specimen.fidelity.bond_gap_scale = 1.0;
+  direct.materials.bond_gap = calib.materials.bond_gap * 1.5;
+  Scene unscaled = calib;
+  unscaled.specimen.fidelity.bond_gap_scale = 1.0;
+  const TriaxialResult a = run_triaxial(calib, {.sigma_3 = 0.8e6}, spec);
+  const TriaxialResult b = run_triaxial(direct, {.sigma_3 = 0.8e6}, spec);
+  const TriaxialResult c = run_triaxial(unscaled, {.sigma_3 = 0.8e6}, spec);
+  ASSERT_TRUE(a.ok && b.ok && c.ok) << a.failure << b.failure << c.failure;
+  EXPECT_EQ(a.summary.bonds_installed, b.summary.bonds_installed);
+  EXPECT_GT(a.summary.bonds_installed, c.summary.bonds_installed);
+  std::printf("calib: %ld balls, %ld bonds at the scaled gap, %ld at the scene's\n",
+              a.summary.balls, a.summary.bonds_installed, c.summary.bonds_installed);
+}
+
 // Reference: PFC porosity 1 - sum(4/3 pi r^3) / (pi R^2 H) recomputed from the positions and
 // radii with the level's cylinder size, against exp::level_porosity; and the geometry of the
 // cylinder and platens (every ball inside, up to a small wall overlap).

@@ -30,7 +30,7 @@ struct Grading {
 
 // The rules that reduce the full-scale specimen (DESIGN.md §5).
 struct Fidelity {
-  std::string name;                      // ci, fast, standard, high, full
+  std::string name;                      // ci, calib, fast, standard, high, full
   double specimen_diameter = 0.305;      // m
   double specimen_height = 0.61;         // m
   double matrix_ball_diameter = 4.7e-3;  // m (coarsened matrix at reduced levels)
@@ -47,6 +47,10 @@ struct Fidelity {
   // pi rmin^2 E* / (ri + rj), 5x softer than a matrix-matrix pair, and in a sound run at
   // 0.8 MPa one reached 0.5 x 2 rmin at 4.15 % axial strain, q 3.27 MPa and rising smoothly.
   double shear_overlap_fraction = 0.5;
+  // The scene's bond gap is multiplied by this before the bonds are installed. A coarser matrix
+  // with the scene's gap bonds fewer neighbours per ball than the reference does; `calib`
+  // widens its gap by a factor the fidelity study fitted (reports/fidelity/levels/).
+  double bond_gap_scale = 1.0;
 };
 
 // The PFC porosity a level generates for a scene porosity n: 1 - scale (1 - n).
@@ -176,7 +180,7 @@ Scene parse_scene(const YAML::Node& document, const std::string& source_name,
 // one it does not know, with its path.
 Scene load_scene(const std::string& file, const std::map<std::string, std::string>& overrides = {});
 
-// The fidelity levels shipped with demcal, by name (ci, fast, standard, high, full).
+// The fidelity levels shipped with demcal, by name (ci, calib, fast, standard, high, full).
 Fidelity fidelity_level(const std::string& name);
 std::vector<std::string> fidelity_names();
 

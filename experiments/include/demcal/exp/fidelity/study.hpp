@@ -15,7 +15,7 @@ namespace demcal::exp::fidelity {
 // One point of the chart: a fidelity level and scene values changed from the study's scene.
 struct Setting {
   std::string label;                             // unique in the study ("default", "I 5e-3")
-  std::string level;                             // ci, fast, standard, high, full
+  std::string level;                             // ci, calib, fast, standard, high, full
   std::map<std::string, std::string> overrides;  // scene YAML path -> text (`set:`)
   std::vector<long> seeds;                       // the study's unless the setting names its own
   bool reference = false;
