@@ -15,7 +15,7 @@ std::vector<std::string> optimizer_methods() {
   return {"ceres", "bobyqa", "sbplx", "crs2", "direct_l"};
 }
 std::vector<std::string> fidelity_level_names() {
-  return {"ci", "fast", "standard", "high", "full"};
+  return exp::fidelity_names();  // the levels of experiments/src/scene.cpp
 }
 
 namespace {

@@ -5,7 +5,7 @@ name: weng2013_groupB
 scene: scenes/weng2013_groupB.yaml
 target: weng2013_groupB
 model: dem
-fidelity: ci
+fidelity: calib
 seeds: [1, 2]
 # At ci fidelity the truncated grading needs the paper's dense generation (mu_gen 0.01) to
 # reach the group-B friction angle; see configs/calibrations/ci.yaml.

@@ -1,0 +1,28 @@
+# The `calib` level at the point the main job fits (session 21: `calibrate --target
+# weng2013_groupB` at calib gave mu 0.650 and bond modulus 317 kPa, with the dense generation
+# mu_gen 0.01 that its calibration config fixes). Its own standard reference (4 seeds), calib
+# and ci with 48 seeds each.
+#
+#   build/release/bin/fidelity_study --study configs/studies/fidelity_calib_fitted.yaml --out DIR
+name: fidelity_calib_fitted
+scene: ../scenes/weng2013_groupB.yaml
+confining_pressures: [0.2 MPa, 0.8 MPa, 1.6 MPa]
+cycles: true
+seeds: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20, 21, 22, 23, 24,
+        25, 26, 27, 28, 29, 30, 31, 32, 33, 34, 35, 36, 37, 38, 39, 40, 41, 42, 43, 44, 45, 46,
+        47, 48]
+settings:
+  - label: reference
+    reference: true
+    level: standard
+    seeds: [1, 2, 3, 4]
+    set: {materials.ball_ball.friction: "0.65", materials.ball_ball.bond.effective_modulus: "317 kPa",
+          specimen.generation_friction: "0.01"}
+  - label: calib
+    level: calib
+    set: {materials.ball_ball.friction: "0.65", materials.ball_ball.bond.effective_modulus: "317 kPa",
+          specimen.generation_friction: "0.01"}
+  - label: default
+    level: ci
+    set: {materials.ball_ball.friction: "0.65", materials.ball_ball.bond.effective_modulus: "317 kPa",
+          specimen.generation_friction: "0.01"}
