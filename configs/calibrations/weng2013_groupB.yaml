@@ -5,19 +5,21 @@ name: weng2013_groupB
 scene: scenes/weng2013_groupB.yaml
 target: weng2013_groupB
 model: dem
+# calib, not ci, since session 21: at group B's Table 1 point ci's c is about 12 kPa below the
+# standard level's, calib's about 6 (reports/fidelity/levels/). This run takes about 2.5 min.
 fidelity: calib
 seeds: [1, 2]
 # At ci fidelity the truncated grading needs the paper's dense generation (mu_gen 0.01) to
-# reach the group-B friction angle; see configs/calibrations/ci.yaml.
+# reach the group-B friction angle (configs/calibrations/ci.yaml); calib keeps it, untested without.
 fixed:
   specimen.generation_friction: "0.01"
 parameters:
   - {path: materials.ball_ball.friction, name: mu, lower: 0.1, upper: 1.0, start: 0.5, scale: linear}
   - {path: materials.ball_ball.bond.effective_modulus, name: bond_E_star, lower: 0.05 MPa,
      upper: 5 MPa, start: 0.35 MPa, scale: log}
-# The envelope (q_f at five pressures) and the strain at failure. G is not fitted at ci
-# fidelity: its loop G is about 40 % below standard's for the same parameters (fidelity study,
-# session 19), so a fit would raise E* to make up for the small specimen. (Before session 19
+# The envelope (q_f at five pressures) and the strain at failure. G is not fitted at ci or
+# calib fidelity: their loop G is about 40 and 30 % below standard's for the same parameters
+# (fidelity studies, sessions 19 and 21), so a fit would raise E* to make up for the small specimen. (Before session 19
 # the loops measured the speed reversal's transient, tenfold too stiff and scattered by tens of
 # percent between seeds.) It is reported beside its target, not fitted. Measured
 # alternatives within the 15-minute budget: E* and porosity free too with G weighted 1, Ceres
@@ -30,7 +32,7 @@ weights: {q_f: 1, eps_1_f: 0.2, eps_v_end: 0, G: 0, phi: 0, c: 0}
 optimizer:
   method: ceres
   global_stage: none
-  fd_step: 0.05          # unit-cube units: well above the seed noise of q_f at ci fidelity
+  fd_step: 0.05          # unit-cube units: well above the seed noise of q_f at ci fidelity (kept at calib)
   max_iterations: 8
   function_tolerance: 1.0e-4
   parameter_tolerance: 1.0e-3
