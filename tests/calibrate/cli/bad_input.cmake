@@ -21,7 +21,7 @@ expect(unknown_target 2
 expect(missing_config 2 MATCHES "cannot open config file \"${WORK_DIR}/none.yaml\""
        COMMAND "${CALIBRATE}" --config "${WORK_DIR}/none.yaml" --target weng2013_groupB)
 expect(unknown_fidelity 2
-       MATCHES "--fidelity: \"ultra\" is not allowed \\(allowed: ci, fast, standard, high, full\\)"
+       MATCHES "--fidelity: \"ultra\" is not allowed \\(allowed: ci, calib, fast, standard, high, full\\)"
        COMMAND "${CALIBRATE}" --config "${ci}" --target weng2013_groupB --fidelity ultra)
 expect(bad_budget 2 MATCHES "--budget: expected an integer >= 1, got \"0\""
        COMMAND "${CALIBRATE}" --config "${ci}" --target weng2013_groupB --budget 0)
