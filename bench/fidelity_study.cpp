@@ -185,6 +185,10 @@ std::string fidelity_csv(const std::vector<Row>& rows, const std::vector<std::st
 std::string pm(const char* f, double v, double sd) {
   return fmt(f, v) + (std::isfinite(sd) ? " ± " + fmt(f, sd) : "");
 }
+// A signed value in its format and its (unsigned) spread in another.
+std::string signed_pm(const char* fv, const char* fs, double v, double s) {
+  return fmt(fv, v) + (std::isfinite(s) ? " ± " + fmt(fs, s) : "");
+}
 
 std::string readme(const Study& st, const std::vector<Row>& rows, const Row* ref,
                    const std::string& ref_source, const std::string& command,
@@ -240,6 +244,14 @@ std::string readme(const Study& st, const std::vector<Row>& rows, const Row* ref
         << pm("%.1f", e.G_pct, e.sd_G_pct) << " | " << (r.pareto ? "yes" : "") << " | "
         << r.s.failed << " |\n";
   }
+  m << "\nphi and c as signed differences from the reference (setting - reference) ± the "
+       "standard error of the difference, sqrt(sd^2 / n + sd_ref^2 / n_ref):\n\n"
+       "| level | setting | phi (deg) | c (kPa) |\n|---|---|---|---|\n";
+  for (const Row& r : rows)
+    if (!r.reference)
+      m << "| " << r.s.level << " | " << r.s.setting << " | "
+        << signed_pm("%+.2f", "%.2f", r.e.phi_diff_deg, r.e.se_phi_deg) << " | "
+        << signed_pm("%+.1f", "%.1f", r.e.c_diff_kPa, r.e.se_c_kPa) << " |\n";
   m << "\nThe values behind the errors (mean ± sd over seeds):\n\n| level | setting |";
   for (double p : st.pressures) m << " q_f at " << p / 1e6 << " MPa (MPa) |";
   m << " phi (deg) | c (kPa) |";
@@ -376,7 +388,8 @@ int main(int argc, char** argv) {
       row.e = compare(row.s, ref_sum);
     } else {
       const double nan = std::nan("");
-      row.e = Errors{nan, nan, nan, nan, nan, nan, nan, nan, nan, nan, nan, nan, nan};
+      row.e = Errors{nan, nan, nan, nan, nan, nan, nan, nan, nan,
+                     nan, nan, nan, nan, nan, nan, nan, nan};
     }
     rows.push_back(row);
   }

@@ -193,6 +193,16 @@ TEST(FidelityTally, SummaryAndErrorsAgainstHandValues) {
   EXPECT_NEAR(e.G_pct, 10.0, 1e-12);                      // 110 against 100 MPa
   EXPECT_NEAR(e.sd_G_pct, 10.0 * std::sqrt(2.0), 1e-12);  // sd(100, 120) / 100 MPa
   EXPECT_DOUBLE_EQ(e.speedup, 1.0);                       // 7 s against 7 s
+  // Signed differences and their standard errors: c is (100, 110) against (100, 100), so
+  // +5 kPa with SE sqrt(50 / 2 + 0 / 2) = 5 kPa; phi is 30 deg on both sides (SE 0).
+  EXPECT_NEAR(e.c_diff_kPa, 5.0, 1e-7);
+  EXPECT_NEAR(e.se_c_kPa, 5.0, 1e-7);
+  EXPECT_NEAR(e.phi_diff_deg, 0.0, 1e-9);
+  EXPECT_NEAR(e.se_phi_deg, 0.0, 1e-7);
+  // One seed on a side leaves the SE undefined.
+  const Errors one = compare(summarize(runs, "s", "ci", {1}, p), ref);
+  EXPECT_TRUE(std::isnan(one.se_c_kPa));
+  EXPECT_NEAR(one.c_diff_kPa, 0.0, 1e-7);
 
   // A failed run: its q_f and G are not values; its seed's phi and c need two failure points.
   runs[2].ok = false;

@@ -210,6 +210,14 @@ Errors compare(const SettingSummary& s, const SettingSummary& ref) {
   e.sd_c_kPa = s.c_kPa.sd;
   e.ref_sd_c_kPa = ref.c_kPa.sd;
   e.speedup = ref.wall_s.mean / s.wall_s.mean;
+  const auto se = [](const MeanSd& x, const MeanSd& r) {
+    if (x.n < 2 || r.n < 2) return kNaN;
+    return std::sqrt(x.sd * x.sd / x.n + r.sd * r.sd / r.n);
+  };
+  e.phi_diff_deg = s.phi_deg.mean - ref.phi_deg.mean;
+  e.se_phi_deg = se(s.phi_deg, ref.phi_deg);
+  e.c_diff_kPa = s.c_kPa.mean - ref.c_kPa.mean;
+  e.se_c_kPa = se(s.c_kPa, ref.c_kPa);
   return e;
 }
 

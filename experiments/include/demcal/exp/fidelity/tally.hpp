@@ -70,6 +70,11 @@ struct Errors {
   double c_kPa, sd_c_kPa, ref_sd_c_kPa;
   double G_pct, sd_G_pct, ref_sd_G_pct;
   double speedup;  // reference wall_s / setting wall_s
+  // Signed mean - mean_ref for phi and c, with the standard error of that difference,
+  // sqrt(sd^2 / n + sd_ref^2 / n_ref): an error is resolved when it is a few of these from a
+  // bound. The SE is NaN where a side has fewer than two seeds.
+  double phi_diff_deg, se_phi_deg;
+  double c_diff_kPa, se_c_kPa;
 };
 Errors compare(const SettingSummary& s, const SettingSummary& ref);
 
