@@ -122,8 +122,8 @@ TEST(SceneValidation, EveryProblemAtOnceWithPathValueAndRange) {
   EXPECT_NE(all.find("materials.density: "), std::string::npos) << all;
   EXPECT_NE(all.find("\"2150 kg\""), std::string::npos) << all;
   // The unknown fidelity lists the known levels.
-  EXPECT_NE(all.find("specimen.fidelity: must be one of \"ci\", \"fast\", \"standard\", \"high\", "
-                     "\"full\", got \"ultra\""),
+  EXPECT_NE(all.find("specimen.fidelity: must be one of \"ci\", \"calib\", \"fast\", "
+                     "\"standard\", \"high\", \"full\", got \"ultra\""),
             std::string::npos)
       << all;
 }

@@ -25,7 +25,7 @@ expect(triaxial_bad_values 2
        COMMAND "${TRIAXIAL}" --scene "${scene}" --set materials.ball_ball.friction=-1
                --set numerics.local_damping=1.5)
 expect(triaxial_unknown_fidelity 2
-       MATCHES "specimen\\.fidelity: must be one of \"ci\", \"fast\", \"standard\", \"high\", \"full\", got \"ultra\""
+       MATCHES "specimen\\.fidelity: must be one of \"ci\", \"calib\", \"fast\", \"standard\", \"high\", \"full\", got \"ultra\""
        COMMAND "${TRIAXIAL}" --scene "${scene}" --fidelity ultra)
 expect(triaxial_usage 2 MATCHES "--confining: must be > 0, got -1 MPa" "usage: triaxial"
        COMMAND "${TRIAXIAL}" --scene "${scene}" --confining "-1 MPa")
