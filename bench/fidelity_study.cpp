@@ -182,12 +182,9 @@ std::string fidelity_csv(const std::vector<Row>& rows, const std::vector<std::st
   return o.str();
 }
 
-std::string pm(const char* f, double v, double sd) {
-  return fmt(f, v) + (std::isfinite(sd) ? " ± " + fmt(f, sd) : "");
-}
-// A signed value in its format and its (unsigned) spread in another.
-std::string signed_pm(const char* fv, const char* fs, double v, double s) {
-  return fmt(fv, v) + (std::isfinite(s) ? " ± " + fmt(fs, s) : "");
+// "v ± sd", the spread in fsd if given (a signed value's spread is printed unsigned).
+std::string pm(const char* f, double v, double sd, const char* fsd = nullptr) {
+  return fmt(f, v) + (std::isfinite(sd) ? " ± " + fmt(fsd ? fsd : f, sd) : "");
 }
 
 std::string readme(const Study& st, const std::vector<Row>& rows, const Row* ref,
@@ -250,8 +247,8 @@ std::string readme(const Study& st, const std::vector<Row>& rows, const Row* ref
   for (const Row& r : rows)
     if (!r.reference)
       m << "| " << r.s.level << " | " << r.s.setting << " | "
-        << signed_pm("%+.2f", "%.2f", r.e.phi_diff_deg, r.e.se_phi_deg) << " | "
-        << signed_pm("%+.1f", "%.1f", r.e.c_diff_kPa, r.e.se_c_kPa) << " |\n";
+        << pm("%+.2f", r.e.phi_diff_deg, r.e.se_phi_deg, "%.2f") << " | "
+        << pm("%+.1f", r.e.c_diff_kPa, r.e.se_c_kPa, "%.1f") << " |\n";
   m << "\nThe values behind the errors (mean ± sd over seeds):\n\n| level | setting |";
   for (double p : st.pressures) m << " q_f at " << p / 1e6 << " MPa (MPa) |";
   m << " phi (deg) | c (kPa) |";

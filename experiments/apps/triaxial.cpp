@@ -38,9 +38,9 @@ int usage(const std::string& why) {
   std::cerr
       << "triaxial: " << why << "\n"
       << "usage: triaxial --scene FILE [--confining P]... [--fidelity "
-         "ci|calib|fast|standard|high|full] [--seed N] [--set PATH=VALUE]... [--out DIR] [--cycles] "
-         "[--stop-after-peak] [--snapshots N] [--emit-target FILE.yaml] [--no-report] [--quiet] "
-         "[--save-specimen FILE.h5 | --specimen FILE.h5]\n";
+         "ci|calib|fast|standard|high|full] [--seed N] [--set PATH=VALUE]... [--out DIR] "
+         "[--cycles] [--stop-after-peak] [--snapshots N] [--emit-target FILE.yaml] [--no-report] "
+         "[--quiet] [--save-specimen FILE.h5 | --specimen FILE.h5]\n";
   return io::kExitBadInput;
 }
 }  // namespace
