@@ -140,7 +140,7 @@ int main(int argc, char** argv) {
       w.step(warmup);
       if (scene.materials.bonded) {
         w.bond_law = scene.materials.bond;
-        w.install_bonds(scene.materials.bond_gap);
+        w.install_bonds(exp::installed_bond_gap(scene));
       }
       w.stage = "timed";
       const long r0 = w.rebuilds();

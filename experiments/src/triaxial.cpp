@@ -143,7 +143,7 @@ TriaxialResult run_triaxial(const Scene& scene, const TriaxialRequest& req,
     if (scene.materials.bonded) {
       w.stage = "install bonds";
       w.bond_law = scene.materials.bond;
-      res.summary.bonds_installed = w.install_bonds(scene.materials.bond_gap * scene.specimen.fidelity.bond_gap_scale);
+      res.summary.bonds_installed = w.install_bonds(installed_bond_gap(scene));
     }
     // Isotropic consolidation: all three walls under servo.
     w.stage = "consolidation";

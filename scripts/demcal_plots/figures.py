@@ -270,7 +270,7 @@ def fidelity_chart(rows, caption_line, title=""):
     """Wall time against error of the fidelity levels, one panel per error column.
 
     The CSV it reads (readers.read_csv), one row per level and setting:
-        level     name of the fidelity level (ci, fast, standard, high, full)
+        level     name of the fidelity level (ci, calib, fast, standard, high, full)
         setting   free text telling settings of one level apart ("default", "I 1e-3", ...)
         wall_s    wall time of the run in seconds (one triaxial set or one evaluation)
         err_*     one or more error columns against the reference level, named with their

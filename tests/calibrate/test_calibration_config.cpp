@@ -16,6 +16,7 @@ const std::string kRoot = std::string(DEMCAL_SOURCE_DIR) + "/configs";
 TEST(CalibrationConfig, ShippedConfigsParse) {
   const auto b = load_calibration_config(kRoot + "/calibrations/weng2013_groupB.yaml", kRoot);
   EXPECT_EQ(b.target, "weng2013_groupB");
+  EXPECT_EQ(b.fidelity, "calib");  // the main job's level since session 21
   EXPECT_EQ(b.space.size(), 2u);  // mu and bond E* (the config says why E*, n are not free)
   EXPECT_EQ(b.space[1].dim, io::Dim::Pressure);
   EXPECT_DOUBLE_EQ(b.space[1].start, 0.35e6);  // Table 1 bond E*, group B

@@ -199,10 +199,31 @@ TEST(FidelityTally, SummaryAndErrorsAgainstHandValues) {
   EXPECT_NEAR(e.se_c_kPa, 5.0, 1e-7);
   EXPECT_NEAR(e.phi_diff_deg, 0.0, 1e-9);
   EXPECT_NEAR(e.se_phi_deg, 0.0, 1e-7);
-  // One seed on a side leaves the SE undefined.
+  // One seed on a side leaves the SE undefined, on either side.
   const Errors one = compare(summarize(runs, "s", "ci", {1}, p), ref);
   EXPECT_TRUE(std::isnan(one.se_c_kPa));
   EXPECT_NEAR(one.c_diff_kPa, 0.0, 1e-7);
+  EXPECT_TRUE(std::isnan(compare(s, summarize(runs, "ref", "ci", {1}, p)).se_c_kPa));
+  // Unequal counts and a spread on both sides: setting c (100, 110, 130) kPa, reference
+  // (100, 100) and (120, 120) over two seeds. By hand: means 113.33 and 110, sd^2 233.33 and
+  // 200, SE sqrt(233.33 / 3 + 200 / 2) = sqrt(177.78) = 13.333; a swapped n would give
+  // sqrt(233.33 / 2 + 200 / 3) = 13.54, and leaving out the reference 8.819.
+  std::vector<RunRecord> more = {
+      exact_run("s", 1, 0.2e6, 100e3, 100e6, 1.0, 2.0),
+      exact_run("s", 1, 0.8e6, 100e3, 100e6, 1.0, 2.0),
+      exact_run("s", 2, 0.2e6, 110e3, 100e6, 1.0, 2.0),
+      exact_run("s", 2, 0.8e6, 110e3, 100e6, 1.0, 2.0),
+      exact_run("s", 3, 0.2e6, 130e3, 100e6, 1.0, 2.0),
+      exact_run("s", 3, 0.8e6, 130e3, 100e6, 1.0, 2.0),
+      exact_run("ref", 1, 0.2e6, 100e3, 100e6, 1.0, 2.0),
+      exact_run("ref", 1, 0.8e6, 100e3, 100e6, 1.0, 2.0),
+      exact_run("ref", 2, 0.2e6, 120e3, 100e6, 1.0, 2.0),
+      exact_run("ref", 2, 0.8e6, 120e3, 100e6, 1.0, 2.0),
+  };
+  const Errors u = compare(summarize(more, "s", "ci", {1, 2, 3}, p),
+                           summarize(more, "ref", "ci", {1, 2}, p));
+  EXPECT_NEAR(u.c_diff_kPa, 10.0 / 3.0, 1e-6);
+  EXPECT_NEAR(u.se_c_kPa, std::sqrt(700.0 / 9.0 + 100.0), 1e-6);
 
   // A failed run: its q_f and G are not values; its seed's phi and c need two failure points.
   runs[2].ok = false;

@@ -170,6 +170,11 @@ struct Scene {
   Numerics numerics;
 };
 
+// The gap the bonds are installed with: the scene's, times the level's bond_gap_scale.
+inline double installed_bond_gap(const Scene& s) {
+  return s.materials.bond_gap * s.specimen.fidelity.bond_gap_scale;
+}
+
 // Parses and validates a scene document. All problems are collected and thrown at once as
 // io::ConfigError with their YAML paths. `config_root` locates configs/gradings.
 Scene parse_scene(const YAML::Node& document, const std::string& source_name,
