@@ -10,6 +10,7 @@
 #include <limits>
 #include <random>
 #include <string>
+#include <tuple>
 
 #include "demcal/exp/fidelity/study.hpp"
 #include "demcal/exp/fidelity/tally.hpp"
@@ -208,18 +209,10 @@ TEST(FidelityTally, SummaryAndErrorsAgainstHandValues) {
   // (100, 100) and (120, 120) over two seeds. By hand: means 113.33 and 110, sd^2 233.33 and
   // 200, SE sqrt(233.33 / 3 + 200 / 2) = sqrt(177.78) = 13.333; a swapped n would give
   // sqrt(233.33 / 2 + 200 / 3) = 13.54, and leaving out the reference 8.819.
-  std::vector<RunRecord> more = {
-      exact_run("s", 1, 0.2e6, 100e3, 100e6, 1.0, 2.0),
-      exact_run("s", 1, 0.8e6, 100e3, 100e6, 1.0, 2.0),
-      exact_run("s", 2, 0.2e6, 110e3, 100e6, 1.0, 2.0),
-      exact_run("s", 2, 0.8e6, 110e3, 100e6, 1.0, 2.0),
-      exact_run("s", 3, 0.2e6, 130e3, 100e6, 1.0, 2.0),
-      exact_run("s", 3, 0.8e6, 130e3, 100e6, 1.0, 2.0),
-      exact_run("ref", 1, 0.2e6, 100e3, 100e6, 1.0, 2.0),
-      exact_run("ref", 1, 0.8e6, 100e3, 100e6, 1.0, 2.0),
-      exact_run("ref", 2, 0.2e6, 120e3, 100e6, 1.0, 2.0),
-      exact_run("ref", 2, 0.8e6, 120e3, 100e6, 1.0, 2.0),
-  };
+  std::vector<RunRecord> more;
+  for (const auto& [setting, seed, c] : {std::tuple{"s", 1L, 100e3}, {"s", 2L, 110e3},
+                                         {"s", 3L, 130e3}, {"ref", 1L, 100e3}, {"ref", 2L, 120e3}})
+    for (double sigma_3 : p) more.push_back(exact_run(setting, seed, sigma_3, c, 100e6, 1.0, 2.0));
   const Errors u = compare(summarize(more, "s", "ci", {1, 2, 3}, p),
                            summarize(more, "ref", "ci", {1, 2}, p));
   EXPECT_NEAR(u.c_diff_kPa, 10.0 / 3.0, 1e-6);
