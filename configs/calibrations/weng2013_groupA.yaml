@@ -5,7 +5,8 @@ name: weng2013_groupA
 scene: scenes/weng2013_groupA.yaml
 target: weng2013_groupA
 model: dem
-fidelity: ci
+# calib, not ci, since session 21, as for group B: at ci mu ran to its upper bound 1.0.
+fidelity: calib
 seeds: [1, 2]
 # As for group B, the truncated ci grading needs the paper's dense generation (mu_gen 0.01) to
 # reach the measured friction angles; see configs/calibrations/ci.yaml.
