@@ -381,13 +381,7 @@ int main(int argc, char** argv) {
     Row row;
     row.s = summarize(records, s.label, s.level, s.seeds, st.pressures);
     row.reference = s.reference;
-    if (have_ref) {
-      row.e = compare(row.s, ref_sum);
-    } else {
-      const double nan = std::nan("");
-      row.e = Errors{nan, nan, nan, nan, nan, nan, nan, nan, nan,
-                     nan, nan, nan, nan, nan, nan, nan, nan};
-    }
+    if (have_ref) row.e = compare(row.s, ref_sum);  // else every error stays NaN
     rows.push_back(row);
   }
   std::vector<double> time, err;

@@ -23,6 +23,7 @@
 #include "demcal/cal/report.hpp"
 #include "demcal/cal/target.hpp"
 #include "demcal/ens/executor.hpp"
+#include "demcal/exp/scene.hpp"
 #include "demcal/io/atomic_file.hpp"
 #include "demcal/io/diagnostics.hpp"
 #include "demcal/io/exit_code.hpp"
@@ -155,7 +156,7 @@ int run(int argc, char** argv, ens::Executor& executor) {
   cal::CalibrationConfig config = cal::load_calibration_config(config_file, root);
   if (args.count("--target")) config.target = args["--target"];
   if (args.count("--fidelity"))
-    config.fidelity = choose("--fidelity", args["--fidelity"], cal::fidelity_level_names());
+    config.fidelity = choose("--fidelity", args["--fidelity"], exp::fidelity_names());
   if (args.count("--seed")) config.seeds = {to_long("--seed", args["--seed"], 0)};
   if (args.count("--budget")) config.max_evaluations = to_long("--budget", args["--budget"], 1);
   if (args.count("--wall-time"))

@@ -14,9 +14,6 @@ namespace fs = std::filesystem;
 std::vector<std::string> optimizer_methods() {
   return {"ceres", "bobyqa", "sbplx", "crs2", "direct_l"};
 }
-std::vector<std::string> fidelity_level_names() {
-  return exp::fidelity_names();  // the levels of experiments/src/scene.cpp
-}
 
 namespace {
 
@@ -127,7 +124,7 @@ CalibrationConfig parse_calibration_config(const YAML::Node& document,
   c.model = root.choice_or("model", {"dem", "fake"}, "dem");
   c.fake_noise = root.number_or("fake_noise", 0.0, io::Range::closed(0, 0.5));
   c.fake_delay = root.quantity_or("fake_delay", io::Dim::Time, 0.0, io::Range::closed(0, 60));
-  c.fidelity = root.choice_or("fidelity", fidelity_level_names(), "ci");
+  c.fidelity = root.choice_or("fidelity", exp::fidelity_names(), "ci");
   c.seeds.clear();
   const std::vector<double> seeds = root.number_list("seeds", io::Range::closed(0, 1e15));
   for (std::size_t k = 0; k < seeds.size(); ++k) {

@@ -28,7 +28,6 @@ struct OptimizerOptions {
 };
 
 std::vector<std::string> optimizer_methods();     // the allowed `method` values
-std::vector<std::string> fidelity_level_names();  // ci, calib, fast, standard, high, full
 
 struct CalibrationConfig {
   std::string name;

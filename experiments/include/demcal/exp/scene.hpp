@@ -49,7 +49,7 @@ struct Fidelity {
   double shear_overlap_fraction = 0.5;
   // The scene's bond gap is multiplied by this before the bonds are installed. A coarser matrix
   // with the scene's gap bonds fewer neighbours per ball than the reference does; `calib`
-  // widens its gap by a factor the fidelity study fitted (reports/fidelity/levels/).
+  // widens its gap by a factor picked by the fidelity study (reports/fidelity/levels/).
   double bond_gap_scale = 1.0;
 };
 

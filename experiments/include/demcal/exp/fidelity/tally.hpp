@@ -3,6 +3,7 @@
 // spreads, the errors against the reference and the time/error Pareto front.
 #pragma once
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -63,18 +64,19 @@ SettingSummary summarize(const std::vector<RunRecord>& runs, const std::string& 
 // x_ref in percent over the pressures where both have a mean (a low-pressure loop can give no
 // finite G); beside them the setting's and the reference's seed-to-seed sd in the same unit
 // (sd(p) / x_ref(p) in percent, averaged over the same pressures). phi and c errors are
-// |mean - mean_ref|. NaN where a side has no value.
+// |mean - mean_ref|. NaN where a side has no value; a default Errors is all NaN (no reference).
 struct Errors {
-  double q_f_pct, sd_q_f_pct, ref_sd_q_f_pct;
-  double phi_deg, sd_phi_deg, ref_sd_phi_deg;
-  double c_kPa, sd_c_kPa, ref_sd_c_kPa;
-  double G_pct, sd_G_pct, ref_sd_G_pct;
-  double speedup;  // reference wall_s / setting wall_s
+  static constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+  double q_f_pct = nan, sd_q_f_pct = nan, ref_sd_q_f_pct = nan;
+  double phi_deg = nan, sd_phi_deg = nan, ref_sd_phi_deg = nan;
+  double c_kPa = nan, sd_c_kPa = nan, ref_sd_c_kPa = nan;
+  double G_pct = nan, sd_G_pct = nan, ref_sd_G_pct = nan;
+  double speedup = nan;  // reference wall_s / setting wall_s
   // Signed mean - mean_ref for phi and c, with the standard error of that difference,
   // sqrt(sd^2 / n + sd_ref^2 / n_ref): an error is resolved when it is a few of these from a
   // bound. The SE is NaN where a side has fewer than two seeds.
-  double phi_diff_deg, se_phi_deg;
-  double c_diff_kPa, se_c_kPa;
+  double phi_diff_deg = nan, se_phi_deg = nan;
+  double c_diff_kPa = nan, se_c_kPa = nan;
 };
 Errors compare(const SettingSummary& s, const SettingSummary& ref);
 
