@@ -11,11 +11,10 @@ add_library(demcal_core_dem
 )
 target_include_directories(demcal_core_dem PUBLIC include)
 target_link_libraries(demcal_core_dem PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX PRIVATE demcal_warnings)
-# No fused multiply-adds in the time stepping: the one-thread path adds each contact's moment
-# straight onto its bodies, where the compiler could fuse a product into the sum, while the
-# threaded path rounds it into the slot first. Without contraction both round the same, so
-# results are bitwise equal at any thread count, and equal between -march=native and
-# portable builds.
+# No fused multiply-adds in the time stepping: the vectorised kernel and the scalar reference
+# kernel (slot_force) must round alike, and a fused product in one place and not another
+# (inlining decides) would break that. Without contraction results are bitwise equal between
+# the kernels, at any thread count, and between -march=native and portable builds.
 set_source_files_properties(src/world.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 # Under the sanitizers world.cpp is built without AddressSanitizer's use-after-scope check
 # (every other check stays on, and every other file keeps it). With it, GCC 12 at -O1 spends

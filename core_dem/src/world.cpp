@@ -66,9 +66,11 @@ double World::cylinder_height() const {
 
 void World::pack_bodies() {
   const std::size_t n = bodies.size();
-  kin_pos_.resize(n);
-  kin_vel_.resize(n);
+  const std::size_t halo = owned_.valid ? owned_.halo_src.size() : 0;
+  kin_pos_.resize(n + halo);
+  kin_vel_.resize(n + halo);
   for (std::size_t b = 0; b < n; ++b) pack_body(b);
+  refresh_halo();
 }
 
 void World::step(long n) {
@@ -107,6 +109,7 @@ void World::step_impl(long n) {
     // same order per body, so the result is bitwise the same.
     const int nt = step_threads();
     if (nt == 1) {
+      owned_.valid = false;  // its copies of the crossing slots are not stepped here
       ball_ball_forces<Bonds>();
       integrate<Rotation, WithClumps>();
     } else {
@@ -132,8 +135,6 @@ void World::rebuild() {
   search_.find_pairs(bodies.pos, bodies.radius, skin_, pairs_, step_threads());
   if (!clumps.empty()) drop_clump_internal_pairs();
   contacts_.rebuild(pairs_, step_threads());
-  // (The contact kernel's per-slot moments, slot_torque_, are resized by the step that
-  // writes them, and only the slots it wrote are read.)
   owned_.valid = false;
   acc_force_.assign(n, Vec3{});
   acc_torque_.assign(n, Vec3{});
@@ -283,6 +284,7 @@ void World::update_wall_lists() {
 
 // Dashpot coefficients per slot, after update_timestep (density scaling sets inv_mass).
 void World::update_slot_damping() {
+  owned_.valid = false;  // the owned step keeps copies of the crossing slots' dashpots
   {
     const bool dn = ball_law.beta_n > 0.0, ds = ball_law.beta_s > 0.0;
     const int nt = step_threads();
@@ -490,6 +492,13 @@ struct SlotCtx {
   double max_frac;
   Vec3* acc_f;
   Vec3* acc_t;
+  // The owned step's kernel passes. Over a range's own slots: a j half whose body lies past
+  // the range (j >= own_end) goes onto acc[sink] instead, as j's range adds it itself. Over
+  // the range's incoming crossing slots (j_only): only the j halves are added, the i halves
+  // being their own range's. On one thread own_end is past every body.
+  bool owned = false;  // an owned step's pass: own_end and j_only apply
+  std::uint32_t own_end = std::numeric_limits<std::uint32_t>::max(), sink = 0;
+  bool j_only = false;
 };
 
 // One ball-ball slot, scalar: its force and moments from the pair's state and history,
@@ -597,12 +606,31 @@ template <bool Bonds>
 
 using namespace lanewise;
 
+// add_lanes in the owned step's passes (SlotCtx::own_end, j_only).
+[[gnu::noinline]] inline void add_lanes_owned(const SlotCtx& x, const std::uint32_t* ii,
+                                              const std::uint32_t* jj, std::size_t m,
+                                              const V3& f, const V3& t_i, const V3& t_j) {
+  for (std::size_t k = 0; k < m; ++k) {
+    const Vec3 fk{f.x[k], f.y[k], f.z[k]};
+    if (!x.j_only) {
+      x.acc_f[ii[k]] += fk * -1.0;
+      x.acc_t[ii[k]] += Vec3{t_i.x[k], t_i.y[k], t_i.z[k]};
+    }
+    const std::uint32_t j = jj[k] < x.own_end ? jj[k] : x.sink;
+    x.acc_f[j] += fk * 1.0;
+    x.acc_t[j] += Vec3{t_j.x[k], t_j.y[k], t_j.z[k]};
+  }
+}
+
 // Lanes k < m of a kernel chunk added onto their bodies in lane (slot) order: the force on
-// i is -f, on j f, and the moments t_i, t_j; the order and operations of the stored path's
-// second pass (the same bits).
+// i is -f, on j f, and the moments t_i, t_j (slot_force's operations, the same bits).
 [[gnu::always_inline]] inline void add_lanes(const SlotCtx& x, const std::uint32_t* ii,
                                              const std::uint32_t* jj, std::size_t m, const V3& f,
                                              const V3& t_i, const V3& t_j) {
+  if (x.owned) [[unlikely]] {
+    add_lanes_owned(x, ii, jj, m, f, t_i, t_j);
+    return;
+  }
   for (std::size_t k = 0; k < m; ++k) {
     const Vec3 fk{f.x[k], f.y[k], f.z[k]};
     x.acc_f[ii[k]] += fk * -1.0;
@@ -615,10 +643,10 @@ using namespace lanewise;
 // The contact kernel, kLanes slots at a time: slot_force's formulas written branch-free over
 // lanes (every arm computed and the lane's result selected), so the compiler vectorises
 // them. Lanes k < m take slots[k]; the spare lanes repeat slots[m - 1] and their results are
-// dropped. Outputs: the slot's state and its moments on i and j in tq[2c], tq[2c + 1];
-// nothing is added to bodies here unless fuse (below). Every slot a step computes goes through this code, so a
-// slot's bits do not depend on how the slots are split among threads, and they are
-// slot_force's (Assembly.VectorisedKernelMatchesTheScalarKernelBitwise).
+// dropped. Outputs: the slot's state, and its force and moments added onto its two bodies
+// (below). Every slot a step computes goes through this code, so a slot's bits do not depend
+// on how the slots are split among threads, and they are slot_force's
+// (Assembly.VectorisedKernelMatchesTheScalarKernelBitwise).
 //
 // The kernel is inlined into contact_slots in every build. Under the sanitizers this file is
 // compiled without ASan's use-after-scope check (core_dem/CMakeLists.txt): with that check,
@@ -627,23 +655,21 @@ using namespace lanewise;
 // avoided by keeping the kernel out of line there, at 3-6x the sanitizer tests' run time.
 // Inlining changes no value (-ffp-contract=off), only the speed.
 //
-// fuse (one thread only): the computed slots are also added onto their bodies (x.acc_f,
-// x.acc_t) here, lane by lane in slot order, from the values just computed, and their
-// moments are not stored (nothing reads them then). The chunks come in ascending slot
-// order, so every body gets the same additions in the same order as the stored path's
-// second pass had: the same bits. (An overlap found on the way leaves partial sums, which
-// the caller discards with the step.) A run-time flag, not a template parameter: two more
-// kernel instantiations made the sanitizer compile of this file 238 s against 130 (session 13,
-// with the kernel then out of line there).
+// The computed slots are added onto their bodies (x.acc_f, x.acc_t) here, lane by lane in
+// slot order, from the values just computed; the moments are not stored. The chunks come in
+// ascending slot order, so every body gets its additions in slot order, its summation order.
+// The owned step's passes add only their own range's halves (SlotCtx::own_end, j_only).
+// (An overlap found on the way leaves partial sums, which the caller discards with the
+// step.)
 template <bool Bonds>
-[[gnu::always_inline]] inline void slot_chunk(BallContacts& C, const std::uint32_t* slots,
-                                              std::size_t m, const SlotCtx& x, Vec3* tq,
-                                              long& bad, long& broken, bool fuse) {
+[[gnu::always_inline]] inline void slot_chunk(BallContacts& C, const std::uint32_t* J,
+                                              const std::uint32_t* slots, std::size_t m,
+                                              const SlotCtx& x, long& bad, long& broken) {
   std::uint32_t cc[kLanes], ii[kLanes], jj[kLanes];
   for (std::size_t k = 0; k < kLanes; ++k) {
     cc[k] = slots[k < m ? k : m - 1];
     ii[k] = C.i[cc[k]];
-    jj[k] = C.j[cc[k]];
+    jj[k] = J[cc[k]];
   }
   V3 pi, pj, vi, vj, oi, oj;
   VD ri, rj;
@@ -753,12 +779,8 @@ template <bool Bonds>
     C.shear[c] = {fs.x[k], fs.y[k], fs.z[k]};
     C.force[c] = {f.x[k], f.y[k], f.z[k]};
     C.fn[c] = fn_out[k];
-    if (!fuse) {
-      tq[2 * c] = {t_i.x[k], t_i.y[k], t_i.z[k]};
-      tq[2 * c + 1] = {t_j.x[k], t_j.y[k], t_j.z[k]};
-    }
   }
-  if (fuse) add_lanes(x, ii, jj, m, f, t_i, t_j);
+  add_lanes(x, ii, jj, m, f, t_i, t_j);
   if constexpr (Bonds) {
     for (std::size_t k = 0; k < m; ++k) {
       const std::size_t c = cc[k];
@@ -787,14 +809,12 @@ template <bool Bonds>
 // the listed slots go through slot_chunk. Only the listed slots have anything to add to
 // their bodies. (A bonded slot leaves the list only by breaking, which zeroes its force in
 // that step; fn carries over rebuilds, so a slot that touched before one is still seen.)
-// listed[s] records whether slot s was listed (the owned step adds only listed crossing
-// slots, so nothing depends on what an unlisted slot's moments hold).
-// fuse: slot_chunk adds the slots onto their bodies (one thread only); tq is then unused
-// (null from ball_ball_forces).
+// listed[s] records whether slot s was listed. slot_chunk adds the slots onto their
+// bodies.
 template <bool Bonds>
-inline std::size_t contact_slots(BallContacts& C, std::size_t c0, std::size_t c1,
-                                 const SlotCtx& x, Vec3* tq, std::uint32_t* act,
-                                 std::uint8_t* listed, long& bad, long& broken, bool fuse) {
+inline std::size_t contact_slots(BallContacts& C, const std::uint32_t* J, std::size_t c0,
+                                 std::size_t c1, const SlotCtx& x, std::uint32_t* act,
+                                 std::uint8_t* listed, long& bad, long& broken) {
   // Both passes run block by block, so the second finds the slots' indices and the bodies'
   // records the first loaded still in cache, and the first prefetches the velocity records
   // the second will read for its listed slots. The listed slots stay ascending and each
@@ -812,13 +832,13 @@ inline std::size_t contact_slots(BallContacts& C, std::size_t c0, std::size_t c1
       // A full lane group reads its slots' bodies in place; a last, shorter one repeats its
       // last slot in the spare lanes.
       const std::uint32_t* ii = C.i.data() + c;
-      const std::uint32_t* jj = C.j.data() + c;
+      const std::uint32_t* jj = J + c;
       std::uint32_t ii_part[kLanes], jj_part[kLanes];
       if (m < kLanes) {
         for (std::size_t k = 0; k < kLanes; ++k) {
           const std::size_t s = c + (k < m ? k : m - 1);
           ii_part[k] = C.i[s];
-          jj_part[k] = C.j[s];
+          jj_part[k] = J[s];
         }
         ii = ii_part;
         jj = jj_part;
@@ -890,7 +910,7 @@ inline std::size_t contact_slots(BallContacts& C, std::size_t c0, std::size_t c1
       }
     }
     for (std::size_t k = first; k < na; k += kLanes)
-      slot_chunk<Bonds>(C, act + k, std::min(kLanes, na - k), x, tq, bad, broken, fuse);
+      slot_chunk<Bonds>(C, J, act + k, std::min(kLanes, na - k), x, bad, broken);
   }
   return na;
 }
@@ -1160,6 +1180,22 @@ template <bool Rotation, bool WithClumps, class One, class Walls>
   }
 }
 
+// Bodies [lo, hi), a whole reduction block, their wall contacts added onto the block's
+// partials part[0..nw) (zeroed first): integrate()'s form, also the owned step's for the
+// blocks a range holds whole.
+template <bool Rotation, bool WithClumps>
+[[gnu::always_inline]] inline void integrate_block(std::size_t lo, std::size_t hi,
+                                                   const BodyCtx& x, WallPartial* part,
+                                                   std::size_t nw, double& max_d2, long& bad) {
+  for (std::size_t w = 0; w < nw; ++w) part[w] = WallPartial{};
+  integrate_range<Rotation, WithClumps>(
+      lo, hi, x, max_d2, bad,
+      [&](std::size_t b) {
+        integrate_body<Rotation, WithClumps, false>(b, x, WallSink{part}, max_d2, bad);
+      },
+      [&](std::size_t b, Vec3& f, Vec3& t) { body_walls<false>(b, x, WallSink{part}, f, t, bad); });
+}
+
 }  // namespace detail
 
 using detail::BodyCtx;
@@ -1265,11 +1301,11 @@ void World::ball_ball_forces() {
     for (std::size_t c = 0; c < nc; ++c) slot_force<Bonds>(C, c, x, bad, broken);
   } else {
     // The vectorised pass with the additions fused into the kernel, in slot order (each
-    // body's summation order); no moments are stored (tq is not used).
+    // body's summation order).
     slot_active_.resize(nc);
     slot_listed_.resize(nc);
-    contact_slots<Bonds>(C, 0, nc, x, nullptr, slot_active_.data(), slot_listed_.data(), bad,
-                         broken, true);
+    contact_slots<Bonds>(C, C.j.data(), 0, nc, x, slot_active_.data(), slot_listed_.data(), bad,
+                         broken);
   }
   bonds_broken_ += broken;
   if (bad != std::numeric_limits<long>::max()) {
@@ -1290,16 +1326,8 @@ void World::integrate() {
 
   for (std::size_t blk = 0; blk < n_blocks; ++blk) {
     WallPartial* part = wall_partials_.data() + blk * std::max<std::size_t>(nw, 1);
-    for (std::size_t w = 0; w < nw; ++w) part[w] = WallPartial{};
-    const std::size_t b_end = std::min(n, (blk + 1) * kBlock);
-    detail::integrate_range<Rotation, WithClumps>(
-        blk * kBlock, b_end, x, max_d2, bad,
-        [&](std::size_t b) {
-          detail::integrate_body<Rotation, WithClumps, false>(b, x, WallSink{part}, max_d2, bad);
-        },
-        [&](std::size_t b, Vec3& f, Vec3& t) {
-          detail::body_walls<false>(b, x, WallSink{part}, f, t, bad);
-        });
+    detail::integrate_block<Rotation, WithClumps>(blk * kBlock, std::min(n, (blk + 1) * kBlock),
+                                                  x, part, nw, max_d2, bad);
   }
   if (bad != std::numeric_limits<long>::max()) throw_body_bad(bad);
   if constexpr (WithClumps) max_d2 = std::max(max_d2, integrate_clumps(Rotation));
@@ -1323,35 +1351,40 @@ void World::sum_wall_blocks() {
   }
 }
 
-// The owned multi-thread step. Thread t owns the bodies [body_begin[t], body_begin[t+1])
-// and the slots whose i it owns (a contiguous range: slots are sorted by i). A slot whose j
-// belongs to a later thread "crosses". Each body sums its contact terms in slot order, as on
-// one thread, so the result is bitwise that of one thread:
-//  1. the contact kernel runs over equal slot chunks (independent of the ownership: a slot's
-//     result does not depend on who computes it), storing forces and moments;
-//  2. (one barrier; an overlap stops the step here, before anything moves) each thread adds
-//     the crossing slots that reach its bodies from earlier threads (their slots precede
-//     all of its own), then its own listed slots in order (a crossing one only on the i
-//     side), and integrates its bodies, storing wall contacts per (body, wall);
-//  3. after the region the wall sums are formed in the fixed-block order of integrate().
+// The owned multi-thread step. Range t owns the bodies [body_begin[t], body_begin[t+1])
+// and the slots whose i it owns (a contiguous range: slots are sorted by i, and i < j). A
+// slot whose j belongs to a later range "crosses". Each body sums its contact terms in slot
+// order, as on one thread, so the result is bitwise that of one thread:
+//  1. each range's kernel pass adds the crossing slots that reach its bodies (their slots
+//     precede all of its own; only their j halves), from its own copy of them
+//     (Owned::cross), and then runs its own slots, adding straight onto its bodies; the
+//     half of a crossing slot that falls on another range goes to the range's sink. A
+//     crossing slot is so computed twice, by its i's range (in C) and its j's (in the copy),
+//     from the same inputs, with the same bits: the copy, taken when the partition is made,
+//     is stepped like the slots it copies and stays equal to them.
+//  2. (one barrier; an overlap stops the step here, before anything moves) each range
+//     integrates its bodies (whole reduction blocks form their wall partials as integrate()
+//     does, blocks a cut splits store wall contacts per (body, wall)), then writes its
+//     bodies' records into the halo entries that other ranges read (Owned::halo_out);
+//  3. after the region the split blocks' partials are formed and the wall sums taken in the
+//     fixed-block order of integrate(); then, every kBalanceEvery steps, the cuts move.
+// The halo is written only in pass 2 and read only in pass 1, the slots and their copies are
+// written only in pass 1, so the barrier and the region's end order them.
 template <bool Bonds, bool Rotation, bool WithClumps>
 void World::owned_step() {
   const int nt = owned_.threads;
   const SlotCtx sx = slot_ctx();
   const BodyCtx bx = body_ctx();
   BallContacts& C = contacts_;
+  const std::size_t n = bodies.size();
   const std::size_t nw = static_cast<std::size_t>(n_walls());
   const long none = std::numeric_limits<long>::max();
   owned_.bad_slot.assign(static_cast<std::size_t>(nt), none);
   owned_.bad_body.assign(static_cast<std::size_t>(nt), none);
   owned_.broken.assign(static_cast<std::size_t>(nt), 0);
   owned_.max_d2.assign(static_cast<std::size_t>(nt), 0.0);
-  Vec3* acc_f = acc_force_.data();
-  Vec3* acc_t = acc_torque_.data();
-  slot_torque_.resize(2 * C.size());
   slot_active_.resize(C.size());
   slot_listed_.resize(C.size());
-  owned_.n_active.assign(static_cast<std::size_t>(nt), 0);
   // The team may be smaller than nt (a nested region, e.g. inside a parallel loop over tests,
   // gets one thread): each thread then takes ranges tid, tid + team, ...
 #pragma omp parallel num_threads(nt)
@@ -1359,25 +1392,35 @@ void World::owned_step() {
     const std::size_t tid = static_cast<std::size_t>(omp_get_thread_num());
     const std::size_t team = static_cast<std::size_t>(omp_get_num_threads());
     const std::size_t T = static_cast<std::size_t>(nt);
-    Vec3* tq = slot_torque_.data();
-    std::uint32_t* act = slot_active_.data();
-    // 1. The contact pass over slot chunks of their own (not the body ranges): each phase
-    //    is balanced by its measured time (rebalance_owned).
-    for (std::size_t k = tid; k < T; k += team) {
+    for (std::size_t t = tid; t < T; t += team) {
       const double t0 = omp_get_wtime();
+      SlotCtx x = sx;
+      x.owned = true;
+      x.own_end = static_cast<std::uint32_t>(owned_.body_begin[t + 1]);
+      x.sink = static_cast<std::uint32_t>(owned_.sink(n, t));
       long bad = none, broken = 0;
-      owned_.n_active[k] = contact_slots<Bonds>(C, owned_.chunk_begin[k], owned_.chunk_begin[k + 1],
-                                                sx, tq, act + owned_.chunk_begin[k],
-                                                slot_listed_.data(), bad, broken, false);
-      owned_.bad_slot[k] = bad;
-      owned_.broken[k] = broken;
-      owned_.chunk_time[k] += omp_get_wtime() - t0;
+      // The range's halo entries (written by their bodies' ranges in the last pass 2).
+      for (std::size_t e = n + owned_.halo_begin[t]; e < n + owned_.halo_begin[t + 1]; ++e) {
+        if (e % 2 == 0) __builtin_prefetch(sx.kp + 4 * e);
+        __builtin_prefetch(sx.kv + 8 * e);
+      }
+      BallContacts& X = owned_.cross[t];
+      if (X.size() > 0) {
+        // Their overlaps and breaks are counted by the range that owns their i.
+        long bad_x = none, broken_x = 0;
+        SlotCtx xj = x;
+        xj.j_only = true;
+        contact_slots<Bonds>(X, X.j.data(), 0, X.size(), xj, owned_.cross_act[t].data(),
+                             owned_.cross_listed[t].data(), bad_x, broken_x);
+      }
+      const std::size_t s0 = owned_.slot_begin[t], s1 = owned_.slot_begin[t + 1];
+      contact_slots<Bonds>(C, owned_.jmap.data(), s0, s1, x, slot_active_.data() + s0,
+                           slot_listed_.data(), bad, broken);
+      owned_.bad_slot[t] = bad;
+      owned_.broken[t] = broken;
+      owned_.range_time[t] += omp_get_wtime() - t0;
     }
 #pragma omp barrier
-    // 2. Each range adds its incoming crossing slots, then its own listed slots in slot
-    //    order, and integrates its bodies. Every write is to the range's own bodies, so no
-    //    barrier is needed between the additions and the update; an overlap found in pass 1
-    //    stops the step before anything moves.
     long any_bad = none;
     for (long v : owned_.bad_slot) any_bad = std::min(any_bad, v);
     auto hit_sink = [&](std::size_t b) {  // where a wall-near body's wall contacts are kept
@@ -1390,56 +1433,50 @@ void World::owned_step() {
     if (any_bad == none) {
       for (std::size_t t = tid; t < T; t += team) {
         const double t0 = omp_get_wtime();
-        // Only listed crossing slots: the others have nothing to add (and adding their
-        // zeros would leave the sums unchanged anyway, a sum starting at +0).
-        for (const std::uint32_t slot : owned_.incoming[t]) {
-          if (slot_listed_[slot] == 0) continue;
-          const std::uint32_t j = C.j[slot];
-          acc_f[j] += C.force[slot] * 1.0;
-          acc_t[j] += tq[2 * static_cast<std::size_t>(slot) + 1];
-        }
-        const std::uint32_t b_end = static_cast<std::uint32_t>(owned_.body_begin[t + 1]);
-        const std::size_t s0 = owned_.slot_begin[t], s1 = owned_.slot_begin[t + 1];
-        // The range's listed slots, from the chunks that hold them (each list ascending).
-        for (std::size_t k = 0; k < T; ++k) {
-          const std::size_t c0 = owned_.chunk_begin[k], c1 = owned_.chunk_begin[k + 1];
-          if (c1 <= s0 || c0 >= s1) continue;
-          const std::uint32_t* first = act + c0;
-          const std::uint32_t* last = first + owned_.n_active[k];
-          if (c0 < s0) first = std::lower_bound(first, last, static_cast<std::uint32_t>(s0));
-          if (c1 > s1) last = std::lower_bound(first, last, static_cast<std::uint32_t>(s1));
-          for (const std::uint32_t* p = first; p != last; ++p) {
-            const std::uint32_t c = *p;
-            const std::uint32_t i = C.i[c], j = C.j[c];
-            acc_f[i] += C.force[c] * -1.0;
-            acc_t[i] += tq[2 * c];
-            if (j < b_end) {
-              acc_f[j] += C.force[c] * 1.0;
-              acc_t[j] += tq[2 * c + 1];
-            }
-          }
+        const std::vector<std::uint32_t>& out = owned_.halo_out[t];
+        for (const std::uint32_t e : out) {
+          __builtin_prefetch(sx.kp + 4 * (n + e), 1);
+          __builtin_prefetch(sx.kv + 8 * (n + e), 1);
         }
         double max_d2 = 0.0;
         long bad_b = none;
-        const std::size_t be = owned_.body_begin[t + 1];
-        detail::integrate_range<Rotation, WithClumps>(
-            owned_.body_begin[t], be, bx, max_d2, bad_b,
-            [&](std::size_t b) {
-              if (bx.wall_near[b] != 0)
-                integrate_body<Rotation, WithClumps, true>(b, bx, hit_sink(b), max_d2, bad_b);
-              else
-                integrate_body<Rotation, WithClumps, false>(b, bx, WallSink{}, max_d2, bad_b);
-            },
-            [&](std::size_t b, Vec3& f, Vec3& t) {
-              detail::body_walls<true>(b, bx, hit_sink(b), f, t, bad_b);
-            });
+        const std::size_t b0 = owned_.body_begin[t], b1 = owned_.body_begin[t + 1];
+        // Block by block (integrate()'s kBlock): a block the range holds whole forms its
+        // wall partials as integrate() does; in a block a cut splits, the wall contacts are
+        // kept per (body, wall) and summed after the region.
+        for (std::size_t lo = b0; lo < b1;) {
+          const std::size_t blk = lo / kBlock;
+          const std::size_t blk_end = std::min(n, (blk + 1) * kBlock);
+          const std::size_t hi = std::min(b1, blk_end);
+          if (lo == blk * kBlock && hi == blk_end) {
+            WallPartial* part = wall_partials_.data() + blk * std::max<std::size_t>(nw, 1);
+            detail::integrate_block<Rotation, WithClumps>(lo, hi, bx, part, nw, max_d2, bad_b);
+          } else {
+            detail::integrate_range<Rotation, WithClumps>(
+                lo, hi, bx, max_d2, bad_b,
+                [&](std::size_t b) {
+                  if (bx.wall_near[b] != 0)
+                    integrate_body<Rotation, WithClumps, true>(b, bx, hit_sink(b), max_d2,
+                                                               bad_b);
+                  else
+                    integrate_body<Rotation, WithClumps, false>(b, bx, WallSink{}, max_d2,
+                                                                bad_b);
+                },
+                [&](std::size_t b, Vec3& f, Vec3& tq) {
+                  detail::body_walls<true>(b, bx, hit_sink(b), f, tq, bad_b);
+                });
+          }
+          lo = hi;
+        }
+        // The range's bodies into the halo entries other ranges read, in one run at the end
+        // (the writes would otherwise wait on lines the other cores hold).
+        for (const std::uint32_t e : out) copy_halo_entry(n, e);
         owned_.bad_body[t] = bad_b;
         owned_.max_d2[t] = max_d2;
         owned_.range_time[t] += omp_get_wtime() - t0;
       }
     }
   }
-  if (++owned_.steps_timed >= Owned::kBalanceEvery) rebalance_owned();
   long bad = none, bad_b = none;
   double max_d2 = 0.0;
   for (int t = 0; t < nt; ++t) {
@@ -1451,61 +1488,100 @@ void World::owned_step() {
   if (bad != none) {
     std::fill(acc_force_.begin(), acc_force_.end(), Vec3{});
     std::fill(acc_torque_.begin(), acc_torque_.end(), Vec3{});
+    owned_.valid = false;
     throw_ball_overlap(bad);
   }
-  if (bad_b != none) throw_body_bad(bad_b);
-  // Clump members were only given their sums above; their clumps move them now.
-  if constexpr (WithClumps) max_d2 = std::max(max_d2, integrate_clumps(Rotation));
+  if (bad_b != none) {
+    owned_.valid = false;
+    throw_body_bad(bad_b);
+  }
+  // Clump members were only given their sums above; their clumps move them now (and the
+  // halo copies with them).
+  if constexpr (WithClumps) {
+    max_d2 = std::max(max_d2, integrate_clumps(Rotation));
+    refresh_halo();
+  }
   max_disp_ = std::sqrt(max_d2);
   // The wall sums, as integrate() forms them: per wall, a partial per block of kBlock bodies
-  // (bodies in order), then the partials in block order. Blocks without a touching body
-  // have zero partials, which leave the sums unchanged.
-  wall_sums_.assign(nw, WallPartial{});
-  WallPartial part[8];
-  std::size_t cur_blk = std::numeric_limits<std::size_t>::max();
-  auto flush = [&] {
-    for (std::size_t w = 0; w < nw; ++w) {
-      wall_sums_[w].fn += part[w].fn;
-      wall_sums_[w].k += part[w].k;
-      wall_sums_[w].f += part[w].f;
-      part[w] = WallPartial{};
-    }
-  };
-  for (std::size_t s = 0; s < wall_list_.size(); ++s) {
-    const std::uint8_t touched = wall_touched_[s];
-    if (touched == 0) continue;
-    const std::size_t blk = wall_list_[s] / kBlock;
-    if (blk != cur_blk) {
-      if (cur_blk != std::numeric_limits<std::size_t>::max()) flush();
-      cur_blk = blk;
-    }
-    const WallHit* h = wall_hits_.data() + s * nw;
-    for (unsigned m = touched; m != 0; m &= m - 1) {
-      const std::size_t w = static_cast<std::size_t>(__builtin_ctz(m));
-      part[w].fn += h[w].fn;
-      part[w].k += h[w].k;
-      part[w].f -= h[w].fb;
+  // (bodies in order), then the partials in block order. The blocks a cut splits get their
+  // partials here, from their bodies' stored wall contacts in body order.
+  for (int t = 1; t < nt; ++t) {
+    const std::size_t c = owned_.body_begin[static_cast<std::size_t>(t)];
+    if (c % kBlock == 0 || c >= n) continue;
+    const std::size_t blk = c / kBlock;
+    if (t > 1 && owned_.body_begin[static_cast<std::size_t>(t - 1)] / kBlock == blk &&
+        owned_.body_begin[static_cast<std::size_t>(t - 1)] % kBlock != 0)
+      continue;  // an earlier cut split this block too, and formed it
+    WallPartial* part = wall_partials_.data() + blk * std::max<std::size_t>(nw, 1);
+    for (std::size_t w = 0; w < nw; ++w) part[w] = WallPartial{};
+    const std::uint32_t lo = static_cast<std::uint32_t>(blk * kBlock);
+    const std::uint32_t hi = static_cast<std::uint32_t>(std::min(n, (blk + 1) * kBlock));
+    const std::size_t s0 = static_cast<std::size_t>(
+        std::lower_bound(wall_list_.begin(), wall_list_.end(), lo) - wall_list_.begin());
+    for (std::size_t s = s0; s < wall_list_.size() && wall_list_[s] < hi; ++s) {
+      const WallHit* h = wall_hits_.data() + s * nw;
+      for (unsigned m = wall_touched_[s]; m != 0; m &= m - 1) {
+        const std::size_t w = static_cast<std::size_t>(__builtin_ctz(m));
+        part[w].fn += h[w].fn;
+        part[w].k += h[w].k;
+        part[w].f -= h[w].fb;
+      }
     }
   }
-  if (cur_blk != std::numeric_limits<std::size_t>::max()) flush();
+  sum_wall_blocks();
+  // Last: a new partition must not meet this step's split blocks above.
+  if (++owned_.steps_timed >= Owned::kBalanceEvery) rebalance_owned();
 }
 
-// The owned partition for the current slots: the body ranges and the contact chunks at the
-// fractions the timing has settled on (even at first), the slot range of each body range and
-// the crossing slots that reach it. How the work is split never changes a value: each slot's
-// result is its own, and each body adds its terms in slot order whoever owns it.
+// Range t's copy of its crossing slots' state: what the kernel reads of a slot (its pair,
+// history and bond; the dashpots are copied by partition_owned, as they change only with
+// the slots), from the slots as the last kernel pass left them.
+void World::copy_cross_state(std::size_t t) {
+  BallContacts& X = owned_.cross[t];
+  const BallContacts& C = contacts_;
+  const std::vector<std::uint32_t>& in = owned_.incoming[t];
+  const bool bonds = C.has_bonds();
+  for (std::size_t k = 0; k < in.size(); ++k) {
+    const std::uint32_t s = in[k];
+    X.shear[k] = C.shear[s];
+    X.fn[k] = C.fn[s];
+    X.broke[k] = C.broke[s];
+    if (bonds) {
+      X.bonded[k] = C.bonded[s];
+      X.bond_fn[k] = C.bond_fn[s];
+      X.bond_fs[k] = C.bond_fs[s];
+      X.bond_mt[k] = C.bond_mt[s];
+      X.bond_mb[k] = C.bond_mb[s];
+    }
+  }
+}
+
+// The halo entries from their bodies' records (after anything that wrote the records
+// outside the owned region's pass 2).
+void World::refresh_halo() {
+  if (!owned_.valid) return;
+  const std::size_t n = bodies.size();
+  for (std::size_t e = 0; e < owned_.halo_src.size(); ++e) copy_halo_entry(n, e);
+}
+
+// The owned partition for the current slots: the body ranges at the fractions the timing has
+// settled on (even at first), the slot range of each and the crossing slots that reach it,
+// with their copy. How the work is split never changes a value: each slot's result is its
+// own, and each body adds its terms in slot order whoever owns it.
 void World::build_owned(int nt) {
   const std::size_t T = static_cast<std::size_t>(nt);
   if (owned_.threads != nt || owned_.body_frac.size() != T + 1) {
     owned_.body_frac.assign(T + 1, 0.0);
-    owned_.chunk_frac.assign(T + 1, 0.0);
     for (std::size_t t = 0; t <= T; ++t)
-      owned_.body_frac[t] = owned_.chunk_frac[t] = static_cast<double>(t) / static_cast<double>(T);
+      owned_.body_frac[t] = static_cast<double>(t) / static_cast<double>(T);
   }
   owned_.threads = nt;
-  owned_.chunk_time.assign(T, 0.0);
   owned_.range_time.assign(T, 0.0);
   owned_.steps_timed = 0;
+  // The ranges' sinks, past the bodies (zero-filled; nothing reads them).
+  const std::size_t n = bodies.size();
+  acc_force_.resize(owned_.sink(n, T));
+  acc_torque_.resize(owned_.sink(n, T));
   partition_owned();
 }
 
@@ -1519,11 +1595,9 @@ void World::partition_owned() {
   };
   owned_.body_begin.assign(T + 1, n);
   owned_.slot_begin.assign(T + 1, nc);
-  owned_.chunk_begin.assign(T + 1, nc);
-  owned_.body_begin[0] = owned_.slot_begin[0] = owned_.chunk_begin[0] = 0;
+  owned_.body_begin[0] = owned_.slot_begin[0] = 0;
   for (std::size_t t = 1; t < T; ++t) {
     owned_.body_begin[t] = std::max(owned_.body_begin[t - 1], cut(owned_.body_frac[t], n));
-    owned_.chunk_begin[t] = std::max(owned_.chunk_begin[t - 1], cut(owned_.chunk_frac[t], nc));
     const std::uint32_t b0 = static_cast<std::uint32_t>(owned_.body_begin[t]);
     owned_.slot_begin[t] = static_cast<std::size_t>(
         std::lower_bound(C.i.begin(), C.i.end(), b0) - C.i.begin());
@@ -1538,7 +1612,83 @@ void World::partition_owned() {
       const std::uint32_t o = owner_of[C.j[s]];
       if (o != r) owned_.incoming[o].push_back(static_cast<std::uint32_t>(s));
     }
+  owned_.cross.resize(T);
+  owned_.cross_act.resize(T);
+  owned_.cross_listed.resize(T);
+  for (std::size_t t = 0; t < T; ++t) {
+    const std::vector<std::uint32_t>& in = owned_.incoming[t];
+    const std::size_t m = in.size();
+    BallContacts& X = owned_.cross[t];
+    X.i.resize(m);
+    X.j.resize(m);
+    X.shear.resize(m);
+    X.force.resize(m);
+    X.fn.resize(m);
+    X.broke.resize(m);
+    X.damp_n.resize(m);
+    X.damp_s.resize(m);
+    if (C.has_bonds()) {
+      X.bonded.resize(m);
+      X.bond_fn.resize(m);
+      X.bond_fs.resize(m);
+      X.bond_mt.resize(m);
+      X.bond_mb.resize(m);
+    } else {
+      X.bonded.clear();
+      X.bond_fn.clear();
+      X.bond_fs.clear();
+      X.bond_mt.clear();
+      X.bond_mb.clear();
+    }
+    for (std::size_t k = 0; k < m; ++k) {
+      X.i[k] = C.i[in[k]];
+      X.j[k] = C.j[in[k]];
+      X.damp_n[k] = C.damp_n[in[k]];
+      X.damp_s[k] = C.damp_s[in[k]];
+    }
+    owned_.cross_act[t].resize(m);
+    owned_.cross_listed[t].resize(m);
+    copy_cross_state(t);
+  }
+  // The halo.
+  // Per range, the bodies of other ranges its passes read (kept only as the halo entries).
+  std::vector<std::vector<std::uint32_t>> imports(T);
+  for (std::size_t t = 0; t < T; ++t) {
+    for (const std::uint32_t s : owned_.incoming[t]) {
+      imports[t].push_back(C.i[s]);
+      imports[owner_of[C.i[s]]].push_back(C.j[s]);
+    }
+  }
+  owned_.halo_begin.assign(T + 1, 0);
+  owned_.halo_src.clear();
+  owned_.halo_out.assign(T, {});
+  for (std::size_t t = 0; t < T; ++t) {
+    std::vector<std::uint32_t>& l = imports[t];
+    std::sort(l.begin(), l.end());
+    l.erase(std::unique(l.begin(), l.end()), l.end());
+    owned_.halo_begin[t] = owned_.halo_src.size();
+    for (const std::uint32_t b : l) {
+      owned_.halo_out[owner_of[b]].push_back(static_cast<std::uint32_t>(owned_.halo_src.size()));
+      owned_.halo_src.push_back(b);
+    }
+  }
+  owned_.halo_begin[T] = owned_.halo_src.size();
+  auto entry = [&](std::size_t t, std::uint32_t b) {  // range t's halo entry of body b
+    const std::vector<std::uint32_t>& l = imports[t];
+    const auto at = std::lower_bound(l.begin(), l.end(), b) - l.begin();
+    return static_cast<std::uint32_t>(n + owned_.halo_begin[t] + static_cast<std::size_t>(at));
+  };
+  owned_.jmap = C.j;
+  for (std::size_t t = 0; t < T; ++t) {
+    for (std::size_t s = owned_.slot_begin[t]; s < owned_.slot_begin[t + 1]; ++s)
+      if (C.j[s] >= owned_.body_begin[t + 1]) owned_.jmap[s] = entry(t, C.j[s]);
+    BallContacts& X = owned_.cross[t];
+    for (std::size_t k = 0; k < X.size(); ++k) X.i[k] = entry(t, X.i[k]);
+  }
+  kin_pos_.resize(n + owned_.halo_src.size());
+  kin_vel_.resize(n + owned_.halo_src.size());
   owned_.valid = true;
+  refresh_halo();
 }
 
 namespace {
@@ -1571,28 +1721,25 @@ bool balance_cuts(std::vector<double>& frac, const std::vector<double>& time) {
 
 }  // namespace
 
-// Every Owned::kBalanceEvery steps: the body ranges and the contact chunks are moved toward
-// equal measured times per thread (a thread waiting at the barrier or at the region's end is
-// time lost; the cause may be the data or the core, e.g. a busy host's sibling thread).
+// Every Owned::kBalanceEvery steps: the body ranges are moved toward equal measured times
+// per thread (a thread waiting at the barrier or at the region's end is time lost; the cause
+// may be the data or the core, e.g. a busy host's sibling thread).
 void World::rebalance_owned() {
-  bool a, b;
+  bool moved;
   if (settings.partition_shuffle_seed != 0) {
     // Cuts at random, sorted; a third of them on a range end (empty ranges).
     std::mt19937_64 rng(settings.partition_shuffle_seed + static_cast<unsigned>(step_));
     std::uniform_real_distribution<double> u(-0.5, 1.5);
-    for (std::vector<double>* f : {&owned_.chunk_frac, &owned_.body_frac}) {
-      for (std::size_t t = 1; t + 1 < f->size(); ++t) (*f)[t] = std::clamp(u(rng), 0.0, 1.0);
-      std::sort(f->begin() + 1, f->end() - 1);
-    }
-    a = b = true;
+    std::vector<double>& f = owned_.body_frac;
+    for (std::size_t t = 1; t + 1 < f.size(); ++t) f[t] = std::clamp(u(rng), 0.0, 1.0);
+    std::sort(f.begin() + 1, f.end() - 1);
+    moved = true;
   } else {
-    a = balance_cuts(owned_.chunk_frac, owned_.chunk_time);
-    b = balance_cuts(owned_.body_frac, owned_.range_time);
+    moved = balance_cuts(owned_.body_frac, owned_.range_time);
   }
-  std::fill(owned_.chunk_time.begin(), owned_.chunk_time.end(), 0.0);
   std::fill(owned_.range_time.begin(), owned_.range_time.end(), 0.0);
   owned_.steps_timed = 0;
-  if (a || b) partition_owned();
+  if (moved) partition_owned();
 }
 
 void World::update_walls() {

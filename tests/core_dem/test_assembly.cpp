@@ -130,12 +130,19 @@ TEST(Assembly, NestedInAParallelLoopGivesTheOneThreadResult) {
   }
 }
 
-// Reference: the one-thread run. Several threads split the bodies and the contact pass by
-// measured time (every 64 steps); shuffle != 0 draws those splits at random instead (empty
-// ranges included), so the bits are shown not to depend on the split.
+// Reference: the one-thread run. Several threads split the bodies (and with them the slots)
+// by measured time (every 64 steps); shuffle != 0 draws those splits at random instead (empty
+// ranges included), so the bits are shown not to depend on the split. The walls' forces are
+// compared after every step of the last 5,000 (a step's wall sums are formed apart from the
+// bodies' motion, around the split points).
 TEST(Assembly, BitwiseIdenticalAtOneAndTwoThreads) {
-  auto run = [](int threads, unsigned shuffle = 0) {
+  struct Run {
     World w;
+    std::vector<double> walls;  // every plane's normal force after each step
+  };
+  auto run = [](int threads, unsigned shuffle = 0, int threads_between = 0) {
+    Run r;
+    World& w = r.w;
     w.settings.threads = threads;  // explicit: small scenes would run serial by default
     w.settings.partition_shuffle_seed = shuffle;
     w.ball_law.effective_modulus = 1e8;
@@ -150,25 +157,48 @@ TEST(Assembly, BitwiseIdenticalAtOneAndTwoThreads) {
     w.planes[5].speed = 0.05;
     w.step(3000);
     w.install_bonds(5e-4);
-    w.step(7000);
-    return w;
+    w.step(2000);
+    // Bodies changed between two step() calls: the owned step's copies of the records it
+    // reads across the ranges must be taken afresh.
+    for (Vec3& v : w.bodies.vel) v = v * 0.5;
+    if (threads_between > 0) {
+      w.settings.threads = threads_between;
+      const long rebuilds = w.rebuilds();
+      w.step(50);
+      // A rebuild would take the copies afresh by itself and hide a missed invalidation.
+      EXPECT_EQ(w.rebuilds(), rebuilds);
+      w.settings.threads = threads;
+      w.step(4950);
+    } else {
+      for (int k = 0; k < 5000; ++k) {
+        w.step(1);
+        for (const PlaneWall& p : w.planes) r.walls.push_back(p.normal_force);
+      }
+    }
+    return r;
   };
-  const World a = run(1);
+  const Run a = run(1);
+  const std::size_t n = a.w.bodies.size();
   for (const auto& [threads, shuffle] : {std::pair{2, 0u}, {3, 0u}, {3, 11u}}) {
     // 3: uneven body ranges and two range boundaries.
     SCOPED_TRACE(::testing::Message() << "shuffle seed " << shuffle);
-    const World b = run(threads, shuffle);
-    ASSERT_EQ(a.bodies.size(), b.bodies.size());
-    EXPECT_EQ(
-        std::memcmp(a.bodies.pos.data(), b.bodies.pos.data(), sizeof(Vec3) * a.bodies.size()), 0)
+    const Run b = run(threads, shuffle);
+    ASSERT_EQ(n, b.w.bodies.size());
+    EXPECT_EQ(std::memcmp(a.w.bodies.pos.data(), b.w.bodies.pos.data(), sizeof(Vec3) * n), 0)
         << threads << " threads";
-    EXPECT_EQ(
-        std::memcmp(a.bodies.vel.data(), b.bodies.vel.data(), sizeof(Vec3) * a.bodies.size()), 0)
+    EXPECT_EQ(std::memcmp(a.w.bodies.vel.data(), b.w.bodies.vel.data(), sizeof(Vec3) * n), 0)
         << threads << " threads";
-    EXPECT_EQ(a.planes[5].normal_force, b.planes[5].normal_force) << threads << " threads";
-    EXPECT_EQ(a.bonds_broken(), b.bonds_broken()) << threads << " threads";
+    EXPECT_TRUE(a.walls == b.walls) << threads << " threads";
+    EXPECT_EQ(a.w.bonds_broken(), b.w.bonds_broken()) << threads << " threads";
   }
-  EXPECT_GT(a.bonds_broken() + a.bonds_intact(), 0);
+  EXPECT_GT(a.w.bonds_broken() + a.w.bonds_intact(), 0);
+  // The thread count changed between steps (2, then 1 for 50 steps, then 2 again): the
+  // owned step keeps copies of the crossing slots' state, which the one-thread steps in
+  // between do not step; they must be taken afresh, or the last part runs from stale copies.
+  const Run c = run(2, 0, 1);
+  EXPECT_EQ(std::memcmp(a.w.bodies.pos.data(), c.w.bodies.pos.data(), sizeof(Vec3) * n), 0)
+      << "2, 1, then 2 threads";
+  EXPECT_EQ(a.w.bonds_broken(), c.w.bonds_broken()) << "2, 1, then 2 threads";
 }
 
 

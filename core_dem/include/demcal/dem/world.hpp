@@ -52,7 +52,7 @@ struct WorldSettings {
   // The scalar per-slot contact kernel on one thread instead of the vectorised one: the
   // reference the vectorised kernel is tested against (bit for bit). Slower; tests only.
   bool reference_kernel = false;
-  // Several threads split the bodies and the contact pass by measured time, which varies
+  // Several threads split the bodies (and with them the slots) by measured time, which varies
   // run to run; results must not depend on the split. Non-zero: every rebalance draws the
   // cuts at random from this seed instead (empty ranges included), so a test can show that
   // any split gives the same bits. Tests only.
@@ -146,6 +146,7 @@ class World {
   // Marks the neighbour lists and the timestep stale (after editing bodies or radii).
   void invalidate() {
     stale_ = true;
+    owned_.valid = false;
     dt_ = 0.0;
     guards_.reset_energy();
   }
@@ -153,6 +154,7 @@ class World {
   void set_ball_law(const LinearLaw& law) {
     ball_law = law;
     stale_ = true;
+    owned_.valid = false;
     guards_.reset_energy();
   }
 
@@ -201,12 +203,12 @@ class World {
   GuardMonitor guards_;
   std::vector<std::uint64_t> pairs_;
   std::vector<Vec3> pos_at_rebuild_;
-  // One-thread steps: contact force and moment sums per body, added in slot order by the
-  // contact loop and consumed (and zeroed) by the body pass.
+  // Contact force and moment sums per body, added in slot order by the contact loop and
+  // consumed (and zeroed) by the body pass. The owned step keeps a few spare entries past
+  // the bodies (Owned::sink): where a range's kernel puts the halves that are not its own.
   std::vector<Vec3> acc_force_, acc_torque_;
-  // The contact kernel's per-slot moments on i and on j, the slots of the step it computes
-  // (per owned range, from the range's first slot) and a byte per slot: computed this step.
-  std::vector<Vec3> slot_torque_;
+  // The slots of the step the kernel computes (per owned range, from the range's first
+  // slot) and a byte per slot: computed this step.
   std::vector<std::uint32_t> slot_active_;
   std::vector<std::uint8_t> slot_listed_;
   // update_timestep's per-slot stiffness terms: translational, rotational on i and on j, and
@@ -277,23 +279,41 @@ class World {
   std::vector<std::uint32_t> wall_list_, wall_slot_;
   std::vector<WallHit> wall_hits_;
   std::vector<std::uint8_t> wall_touched_;
-  // The owned multi-thread step of sphere scenes (world.cpp, owned_step): per thread a body
-  // range, its slot range and the crossing slots (j owned by this range, i by an earlier
-  // one) that reach its bodies; rebuilt with the slots.
+  // The owned multi-thread step (world.cpp, owned_step): per range a body range, its slot
+  // range and the crossing slots (j owned by this range, i by an earlier one) that reach
+  // its bodies, with a copy of their state that the range's own kernel pass reads; rebuilt
+  // with the slots.
   struct Owned {
     static constexpr int kBalanceEvery = 64;  // steps between rebalances
+    static constexpr std::size_t kSinkStride = 4;  // Vec3s between two ranges' sinks
     bool valid = false;
     int threads = 0;
     std::vector<std::size_t> body_begin, slot_begin;
-    std::vector<std::size_t> chunk_begin;  // the contact pass's slot chunks
     std::vector<std::vector<std::uint32_t>> incoming;  // ascending
-    std::vector<long> bad_slot, bad_body, broken;  // bad_slot, broken: per chunk
-    std::vector<std::size_t> n_active;  // listed slots per chunk
+    std::vector<BallContacts> cross;  // per range: its incoming slots' copy, in that order
+    std::vector<std::vector<std::uint32_t>> cross_act;
+    std::vector<std::vector<std::uint8_t>> cross_listed;
+    // The halo: per range, the bodies of other ranges its kernel passes read (the far ends
+    // of its crossing slots, ascending), copied into kin_pos_ / kin_vel_ past the bodies,
+    // range t's from entry n + halo_begin[t]; each entry's body (halo_src), and per range
+    // the entries it writes (ascending), those of its own bodies. jmap is C.j with a
+    // crossing slot's j replaced by its entry, for the own passes' reads; cross[t].i point
+    // to entries too.
+    std::vector<std::size_t> halo_begin;
+    std::vector<std::uint32_t> halo_src;
+    std::vector<std::vector<std::uint32_t>> halo_out;
+    std::vector<std::uint32_t> jmap;
+    std::vector<long> bad_slot, bad_body, broken;
     std::vector<double> max_d2;
-    // The cuts as fractions of the bodies and of the slots (kept over rebuilds), and the
-    // time each chunk and each range took since the last rebalance.
-    std::vector<double> body_frac, chunk_frac, chunk_time, range_time;
+    // The cuts as fractions of the bodies (kept over rebuilds), and the time each range
+    // took since the last rebalance.
+    std::vector<double> body_frac, range_time;
     int steps_timed = 0;
+    // Range t's sink in the sums, a cache line clear of the bodies and of the other sinks;
+    // the sums hold sink(n, T) entries.
+    std::size_t sink(std::size_t n_bodies, std::size_t t) const {
+      return n_bodies + kSinkStride * (t + 1);
+    }
   };
   Owned owned_;
   // The contact kernel's packed copies of the bodies, read as whole records (lanes.hpp,
@@ -310,6 +330,13 @@ class World {
   }
   void build_owned(int nt);
   void partition_owned();
+  void copy_cross_state(std::size_t t);
+  void refresh_halo();
+  // Halo entry e (past the n bodies) from its body's records.
+  void copy_halo_entry(std::size_t n, std::size_t e) {
+    kin_pos_[n + e] = kin_pos_[owned_.halo_src[e]];
+    kin_vel_[n + e] = kin_vel_[owned_.halo_src[e]];
+  }
   void rebalance_owned();
   template <bool Bonds, bool Rotation, bool WithClumps>
   void owned_step();
