@@ -253,6 +253,7 @@ struct Run {
   double load1 = 0.0;      // 1-minute load average when the run started (other work on the host)
   std::uint64_t hash = 0;  // state_hash after the timed phase
   Memory mem;
+  std::string phases = "-";  // several threads: us per step of each range's passes, the region
 };
 
 using bench::state_hash;
@@ -279,6 +280,12 @@ double wall_contacts(const dem::World& w) {
   return static_cast<double>(k) / static_cast<double>(w.bodies.size());
 }
 
+std::string fmt(const char* f, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, f, v);
+  return buf;
+}
+
 Run run_case(const Packing& packing, const std::string& tag, Model model, int threads,
              const Options& o, long steps, long guard_every) {
   omp_set_num_threads(threads);
@@ -299,6 +306,7 @@ Run run_case(const Packing& packing, const std::string& tag, Model model, int th
   long samples = 0;
   r.load1 = load_average();
   const double c0 = process_cpu_s();
+  w.reset_thread_profile();
   const auto t0 = std::chrono::steady_clock::now();
   for (long done = 0; done < steps;) {
     const long chunk = std::min(o.sample_every, steps - done);
@@ -321,6 +329,21 @@ Run run_case(const Packing& packing, const std::string& tag, Model model, int th
   r.kinetic = w.energies().kinetic;
   r.mem = memory_per_ball(w);
   r.hash = state_hash(w.bodies);
+  const dem::World::ThreadProfile prof = w.thread_profile();
+  if (prof.steps > 0) {
+    const double us = 1e6 / static_cast<double>(prof.steps);
+    auto list = [&](const std::vector<double>& v) {
+      std::string out;
+      for (std::size_t k = 0; k < v.size(); ++k) {
+        if (k > 0) out += '/';
+        out += fmt("%.1f", v[k] * us);
+      }
+      return out;
+    };
+    r.phases = "contact:" + list(prof.contact_s) + ",body:" + list(prof.body_s) +
+               ",region:" + fmt("%.1f", prof.region_s * us) + ",wall:" +
+               fmt("%.1f", r.wall_s * 1e6 / static_cast<double>(steps));
+  }
   return r;
 }
 
@@ -330,11 +353,6 @@ double median(std::vector<double> v) {
   return v.size() % 2 ? v[m] : 0.5 * (v[m - 1] + v[m]);
 }
 
-std::string fmt(const char* f, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, f, v);
-  return buf;
-}
 
 int make_pack(const Options& o) {
   if (o.out.empty() || o.make_n < 2) {
@@ -398,11 +416,12 @@ int main(int argc, char** argv) {
                 "bsps=%.4e slots_per_ball=%.3f Z_start=%.4f Z_end=%.4f wall_contacts_per_ball=%.3f "
                 "bonds=%ld broken=%ld rebuilds=%ld top_stress_mean_Pa=%.6e "
                 "top_stress_end_Pa=%.6e KE_J=%.6e bytes_per_ball=%.0f cpu_s=%.4f load1=%.2f "
-                "state=%016llx\n",
+                "state=%016llx phases_us=%s\n",
                 r.pack.c_str(), r.n, bench::model_name(r.model), r.threads, r.rep, r.steps,
                 r.wall_s, r.bsps, r.slots_per_ball, r.z_start, r.z_end, r.wall_contacts_per_ball,
                 r.bonds, r.bonds_broken, r.rebuilds, r.top_stress_mean, r.top_stress_end, r.kinetic,
-                r.mem.estimate, r.cpu_s, r.load1, static_cast<unsigned long long>(r.hash));
+                r.mem.estimate, r.cpu_s, r.load1, static_cast<unsigned long long>(r.hash),
+                r.phases.c_str());
             std::fflush(stdout);
             runs.push_back(r);
           }

@@ -1,5 +1,6 @@
 # The DEM engine: Eigen + OpenMP only; knows nothing of YAML, HDF5 or triaxial tests.
 add_library(demcal_core_dem
+  src/balance.cpp
   src/ball_contacts.cpp
   src/bodies.cpp
   src/guards.cpp

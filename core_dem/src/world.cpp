@@ -13,7 +13,9 @@
 #include <numbers>
 #include <random>
 #include <sstream>
+#include <thread>
 
+#include "demcal/dem/balance.hpp"
 #include "demcal/dem/lanes.hpp"
 #include "demcal/dem/local_damping.hpp"
 #include "demcal/dem/shear_rotation.hpp"
@@ -270,16 +272,6 @@ void World::update_wall_lists() {
       if (!(near >> k & 1u)) wall_shear_[b * nw + k] = Vec3{};
     wall_near_[b] = near;
   }
-  // The bodies near a wall, in order, for the owned step's per-(body, wall) store.
-  wall_list_.clear();
-  wall_slot_.assign(n, 0);
-  for (std::size_t b = 0; b < n; ++b) {
-    if (wall_near_[b] == 0) continue;
-    wall_slot_[b] = static_cast<std::uint32_t>(wall_list_.size());
-    wall_list_.push_back(static_cast<std::uint32_t>(b));
-  }
-  wall_hits_.assign(wall_list_.size() * std::max<std::size_t>(nw, 1), WallHit{});
-  wall_touched_.assign(wall_list_.size(), 0);
 }
 
 // Dashpot coefficients per slot, after update_timestep (density scaling sets inv_mass).
@@ -942,17 +934,9 @@ inline Vec3 frame_point(const BodyCtx& x, const Vec3& p0) {
   return {x.fa[0] * p0.x + x.fo[0], x.fa[1] * p0.y + x.fo[1], x.fa[2] * p0.z + x.fo[2]};
 }
 
-// Where a body's wall contacts go: added onto its block's partial sums (Hits false), or
-// stored per (body, wall) for the ordered sum after the parallel pass (Hits true).
-struct WallSink {
-  WallPartial* part = nullptr;  // the block's partials [wall]
-  WallHit* hits = nullptr;      // the body's hits [wall]
-  std::uint8_t* touched = nullptr;
-};
-
-// A body's wall contacts, added onto f and t (its contact sums so far) in wall order.
-template <bool Hits>
-[[gnu::always_inline]] inline void body_walls(std::size_t b, const BodyCtx& x, WallSink sink,
+// A body's wall contacts, added onto f and t (its contact sums so far) in wall order, and
+// onto its block's partial sums part[wall].
+[[gnu::always_inline]] inline void body_walls(std::size_t b, const BodyCtx& x, WallPartial* part,
                                               Vec3& f, Vec3& t, long& bad) {
   Bodies& B = *x.B;
   const Vec3 pos = B.pos[b];
@@ -961,7 +945,6 @@ template <bool Hits>
   const Vec3 w = B.omega[b];
   const double dt = x.dt;
   const std::size_t nw = x.nw;
-  if constexpr (Hits) *sink.touched = 0;
   // Walls: the inward normal n_w, the gap, and the wall's velocity at the contact.
   for (unsigned near = x.wall_near[b]; near != 0; near &= near - 1) {
     const std::size_t k = static_cast<std::size_t>(__builtin_ctz(near));
@@ -1019,22 +1002,17 @@ template <bool Hits>
     if (law->beta_s > 0.0 && !sliding) fb -= vt * (2.0 * law->beta_s * std::sqrt(m * s.ks));
     f += fb;
     t += cross(arm, fb);
-    if constexpr (Hits) {
-      sink.hits[k] = WallHit{fn_tot, s.kn, fb};
-      *sink.touched |= static_cast<std::uint8_t>(1u << k);
-    } else {
-      sink.part[k].fn += fn_tot;
-      sink.part[k].k += s.kn;
-      sink.part[k].f -= fb;
-    }
+    part[k].fn += fn_tot;
+    part[k].k += s.kn;
+    part[k].f -= fb;
   }
 }
 
 // One body: its contact sums (added into acc in slot order, consumed and zeroed here), wall
 // contacts, gravity, local damping, and the central-difference update.
-template <bool Rotation, bool WithClumps, bool Hits>
-[[gnu::always_inline]] inline void integrate_body(std::size_t b, const BodyCtx& x, WallSink sink,
-                                                  double& max_d2, long& bad) {
+template <bool Rotation, bool WithClumps>
+[[gnu::always_inline]] inline void integrate_body(std::size_t b, const BodyCtx& x,
+                                                  WallPartial* part, double& max_d2, long& bad) {
   Bodies& B = *x.B;
   const Vec3 f0 = x.acc_f[b], t0 = x.acc_t[b];
   x.acc_f[b] = Vec3{};
@@ -1044,7 +1022,7 @@ template <bool Rotation, bool WithClumps, bool Hits>
   const Vec3 v = B.vel[b];
   const Vec3 w = B.omega[b];
   const double dt = x.dt;
-  if (Hits || x.wall_near[b] != 0) body_walls<Hits>(b, x, sink, f, t, bad);
+  if (x.wall_near[b] != 0) body_walls(b, x, part, f, t, bad);
   const std::uint8_t flag = B.flags[b];
   if constexpr (WithClumps) {
     if (flag & kClumpMember) {  // integrate_clumps moves it (gravity acts on the clump)
@@ -1180,27 +1158,26 @@ template <bool Rotation, bool WithClumps, class One, class Walls>
   }
 }
 
-// Bodies [lo, hi), a whole reduction block, their wall contacts added onto the block's
-// partials part[0..nw) (zeroed first): integrate()'s form, also the owned step's for the
-// blocks a range holds whole.
+// Bodies [lo, hi) of one reduction block, their wall contacts added onto the block's
+// partials part[0..nw) in body order (zeroed first when zero: the block's first body).
+// integrate()'s form, and the owned step's, which may form a block in parts.
 template <bool Rotation, bool WithClumps>
 [[gnu::always_inline]] inline void integrate_block(std::size_t lo, std::size_t hi,
                                                    const BodyCtx& x, WallPartial* part,
-                                                   std::size_t nw, double& max_d2, long& bad) {
-  for (std::size_t w = 0; w < nw; ++w) part[w] = WallPartial{};
+                                                   std::size_t nw, bool zero, double& max_d2,
+                                                   long& bad) {
+  if (zero)
+    for (std::size_t w = 0; w < nw; ++w) part[w] = WallPartial{};
   integrate_range<Rotation, WithClumps>(
       lo, hi, x, max_d2, bad,
-      [&](std::size_t b) {
-        integrate_body<Rotation, WithClumps, false>(b, x, WallSink{part}, max_d2, bad);
-      },
-      [&](std::size_t b, Vec3& f, Vec3& t) { body_walls<false>(b, x, WallSink{part}, f, t, bad); });
+      [&](std::size_t b) { integrate_body<Rotation, WithClumps>(b, x, part, max_d2, bad); },
+      [&](std::size_t b, Vec3& f, Vec3& t) { body_walls(b, x, part, f, t, bad); });
 }
 
 }  // namespace detail
 
 using detail::BodyCtx;
 using detail::SlotCtx;
-using detail::WallSink;
 
 SlotCtx World::slot_ctx() {
   SlotCtx x{};
@@ -1327,7 +1304,7 @@ void World::integrate() {
   for (std::size_t blk = 0; blk < n_blocks; ++blk) {
     WallPartial* part = wall_partials_.data() + blk * std::max<std::size_t>(nw, 1);
     detail::integrate_block<Rotation, WithClumps>(blk * kBlock, std::min(n, (blk + 1) * kBlock),
-                                                  x, part, nw, max_d2, bad);
+                                                  x, part, nw, true, max_d2, bad);
   }
   if (bad != std::numeric_limits<long>::max()) throw_body_bad(bad);
   if constexpr (WithClumps) max_d2 = std::max(max_d2, integrate_clumps(Rotation));
@@ -1379,12 +1356,10 @@ void World::owned_step() {
   const std::size_t n = bodies.size();
   const std::size_t nw = static_cast<std::size_t>(n_walls());
   const long none = std::numeric_limits<long>::max();
-  owned_.bad_slot.assign(static_cast<std::size_t>(nt), none);
-  owned_.bad_body.assign(static_cast<std::size_t>(nt), none);
-  owned_.broken.assign(static_cast<std::size_t>(nt), 0);
-  owned_.max_d2.assign(static_cast<std::size_t>(nt), 0.0);
   slot_active_.resize(C.size());
   slot_listed_.resize(C.size());
+  const std::uint64_t stamp = (++owned_.epoch & 0xffffffffu) << 32;
+  const double region0 = omp_get_wtime();
   // The team may be smaller than nt (a nested region, e.g. inside a parallel loop over tests,
   // gets one thread): each thread then takes ranges tid, tid + team, ...
 #pragma omp parallel num_threads(nt)
@@ -1416,20 +1391,17 @@ void World::owned_step() {
       const std::size_t s0 = owned_.slot_begin[t], s1 = owned_.slot_begin[t + 1];
       contact_slots<Bonds>(C, owned_.jmap.data(), s0, s1, x, slot_active_.data() + s0,
                            slot_listed_.data(), bad, broken);
-      owned_.bad_slot[t] = bad;
-      owned_.broken[t] = broken;
-      owned_.range_time[t] += omp_get_wtime() - t0;
+      Owned::RangeState& st = owned_.range[t];
+      st.bad_slot = bad;
+      st.bad_body = none;
+      st.broken = broken;
+      const double dt = omp_get_wtime() - t0;
+      st.contact_s += dt;
+      st.total_contact_s += dt;
     }
 #pragma omp barrier
     long any_bad = none;
-    for (long v : owned_.bad_slot) any_bad = std::min(any_bad, v);
-    auto hit_sink = [&](std::size_t b) {  // where a wall-near body's wall contacts are kept
-      const std::uint32_t slot = wall_slot_[b];
-      WallSink sink;
-      sink.hits = wall_hits_.data() + static_cast<std::size_t>(slot) * nw;
-      sink.touched = wall_touched_.data() + slot;
-      return sink;
-    };
+    for (const Owned::RangeState& st : owned_.range) any_bad = std::min(any_bad, st.bad_slot);
     if (any_bad == none) {
       for (std::size_t t = tid; t < T; t += team) {
         const double t0 = omp_get_wtime();
@@ -1441,49 +1413,52 @@ void World::owned_step() {
         double max_d2 = 0.0;
         long bad_b = none;
         const std::size_t b0 = owned_.body_begin[t], b1 = owned_.body_begin[t + 1];
-        // Block by block (integrate()'s kBlock): a block the range holds whole forms its
-        // wall partials as integrate() does; in a block a cut splits, the wall contacts are
-        // kept per (body, wall) and summed after the region.
-        for (std::size_t lo = b0; lo < b1;) {
+        // Block by block (integrate()'s kBlock), each block's wall partials formed in body
+        // order as integrate() forms them. A block a cut splits is formed in parts, one per
+        // range, in range order: a part that does not start its block (the range's head)
+        // waits until the part before it has been added (the progress stamp that part's
+        // range publishes), so the head is run last and the part that starts a block the
+        // next range continues (the tail) first, and the wait is normally none.
+        auto part_of = [&](std::size_t lo, std::size_t hi) {
           const std::size_t blk = lo / kBlock;
-          const std::size_t blk_end = std::min(n, (blk + 1) * kBlock);
-          const std::size_t hi = std::min(b1, blk_end);
-          if (lo == blk * kBlock && hi == blk_end) {
-            WallPartial* part = wall_partials_.data() + blk * std::max<std::size_t>(nw, 1);
-            detail::integrate_block<Rotation, WithClumps>(lo, hi, bx, part, nw, max_d2, bad_b);
-          } else {
-            detail::integrate_range<Rotation, WithClumps>(
-                lo, hi, bx, max_d2, bad_b,
-                [&](std::size_t b) {
-                  if (bx.wall_near[b] != 0)
-                    integrate_body<Rotation, WithClumps, true>(b, bx, hit_sink(b), max_d2,
-                                                               bad_b);
-                  else
-                    integrate_body<Rotation, WithClumps, false>(b, bx, WallSink{}, max_d2,
-                                                                bad_b);
-                },
-                [&](std::size_t b, Vec3& f, Vec3& tq) {
-                  detail::body_walls<true>(b, bx, hit_sink(b), f, tq, bad_b);
-                });
-          }
-          lo = hi;
-        }
+          WallPartial* part = wall_partials_.data() + blk * std::max<std::size_t>(nw, 1);
+          const bool first = lo == blk * kBlock;
+          if (!first) owned_.wait_block(blk, stamp | lo);
+          detail::integrate_block<Rotation, WithClumps>(lo, hi, bx, part, nw, first, max_d2,
+                                                        bad_b);
+          if (hi < std::min(n, (blk + 1) * kBlock)) owned_.publish_block(blk, stamp | hi);
+        };
+        const std::size_t head_end =
+            b0 % kBlock == 0 ? b0 : std::min(b1, (b0 / kBlock + 1) * kBlock);
+        const std::size_t tail_lo = b1 % kBlock != 0 && b1 < n
+                                        ? std::max(head_end, b1 / kBlock * kBlock)
+                                        : b1;
+        if (tail_lo < b1) part_of(tail_lo, b1);
+        for (std::size_t lo = head_end; lo < tail_lo; lo += kBlock)
+          part_of(lo, std::min(tail_lo, lo + kBlock));
+        if (head_end > b0) part_of(b0, head_end);
         // The range's bodies into the halo entries other ranges read, in one run at the end
         // (the writes would otherwise wait on lines the other cores hold).
         for (const std::uint32_t e : out) copy_halo_entry(n, e);
-        owned_.bad_body[t] = bad_b;
-        owned_.max_d2[t] = max_d2;
-        owned_.range_time[t] += omp_get_wtime() - t0;
+        Owned::RangeState& st = owned_.range[t];
+        st.bad_body = bad_b;
+        st.max_d2 = max_d2;
+        const double dt = omp_get_wtime() - t0;
+        st.body_s += dt;
+        st.total_body_s += dt;
       }
     }
   }
+  region_s_ += omp_get_wtime() - region0;
+  ++region_steps_;
   long bad = none, bad_b = none;
   double max_d2 = 0.0;
-  for (int t = 0; t < nt; ++t) {
-    bad = std::min(bad, owned_.bad_slot[t]);
-    bad_b = std::min(bad_b, owned_.bad_body[t]);
-    bonds_broken_ += owned_.broken[t];
-    max_d2 = std::max(max_d2, owned_.max_d2[t]);
+  for (const Owned::RangeState& st : owned_.range) {
+    bad = std::min(bad, st.bad_slot);
+    bonds_broken_ += st.broken;
+    if (bad != none) continue;  // pass 2 did not run
+    bad_b = std::min(bad_b, st.bad_body);
+    max_d2 = std::max(max_d2, st.max_d2);
   }
   if (bad != none) {
     std::fill(acc_force_.begin(), acc_force_.end(), Vec3{});
@@ -1502,34 +1477,8 @@ void World::owned_step() {
     refresh_halo();
   }
   max_disp_ = std::sqrt(max_d2);
-  // The wall sums, as integrate() forms them: per wall, a partial per block of kBlock bodies
-  // (bodies in order), then the partials in block order. The blocks a cut splits get their
-  // partials here, from their bodies' stored wall contacts in body order.
-  for (int t = 1; t < nt; ++t) {
-    const std::size_t c = owned_.body_begin[static_cast<std::size_t>(t)];
-    if (c % kBlock == 0 || c >= n) continue;
-    const std::size_t blk = c / kBlock;
-    if (t > 1 && owned_.body_begin[static_cast<std::size_t>(t - 1)] / kBlock == blk &&
-        owned_.body_begin[static_cast<std::size_t>(t - 1)] % kBlock != 0)
-      continue;  // an earlier cut split this block too, and formed it
-    WallPartial* part = wall_partials_.data() + blk * std::max<std::size_t>(nw, 1);
-    for (std::size_t w = 0; w < nw; ++w) part[w] = WallPartial{};
-    const std::uint32_t lo = static_cast<std::uint32_t>(blk * kBlock);
-    const std::uint32_t hi = static_cast<std::uint32_t>(std::min(n, (blk + 1) * kBlock));
-    const std::size_t s0 = static_cast<std::size_t>(
-        std::lower_bound(wall_list_.begin(), wall_list_.end(), lo) - wall_list_.begin());
-    for (std::size_t s = s0; s < wall_list_.size() && wall_list_[s] < hi; ++s) {
-      const WallHit* h = wall_hits_.data() + s * nw;
-      for (unsigned m = wall_touched_[s]; m != 0; m &= m - 1) {
-        const std::size_t w = static_cast<std::size_t>(__builtin_ctz(m));
-        part[w].fn += h[w].fn;
-        part[w].k += h[w].k;
-        part[w].f -= h[w].fb;
-      }
-    }
-  }
+  // The wall sums, as integrate() forms them: per wall, the partials in block order.
   sum_wall_blocks();
-  // Last: a new partition must not meet this step's split blocks above.
   if (++owned_.steps_timed >= Owned::kBalanceEvery) rebalance_owned();
 }
 
@@ -1576,8 +1525,11 @@ void World::build_owned(int nt) {
       owned_.body_frac[t] = static_cast<double>(t) / static_cast<double>(T);
   }
   owned_.threads = nt;
-  owned_.range_time.assign(T, 0.0);
+  // The summed times are kept over rebuilds (a run may have many) while the count holds.
+  if (owned_.range.size() != T) owned_.range.assign(T, Owned::RangeState{});
+  for (Owned::RangeState& st : owned_.range) st.contact_s = st.body_s = 0.0;
   owned_.steps_timed = 0;
+  owned_.block_progress.resize((bodies.size() + kBlock - 1) / kBlock);
   // The ranges' sinks, past the bodies (zero-filled; nothing reads them).
   const std::size_t n = bodies.size();
   acc_force_.resize(owned_.sink(n, T));
@@ -1691,39 +1643,10 @@ void World::partition_owned() {
   refresh_halo();
 }
 
-namespace {
-
-// New cut fractions for ranges [frac[t], frac[t+1]) that took time[t]: the work is taken as
-// spread evenly within each range, and each cut moves half-way to where equal times would
-// put it (half, so that noise in one window does not swing it). Returns false if the
-// ranges are within 3 % of each other already, or a time is not usable.
-bool balance_cuts(std::vector<double>& frac, const std::vector<double>& time) {
-  const std::size_t T = time.size();
-  double total = 0.0, worst = 0.0;
-  for (std::size_t t = 0; t < T; ++t) {
-    if (!(time[t] > 0.0) || !(frac[t + 1] > frac[t])) return false;
-    total += time[t];
-    worst = std::max(worst, time[t]);
-  }
-  if (worst * static_cast<double>(T) < 1.03 * total) return false;
-  std::vector<double> next(frac);
-  std::size_t r = 0;
-  double before = 0.0;  // time of the ranges before r
-  for (std::size_t t = 1; t < T; ++t) {
-    const double target = total * static_cast<double>(t) / static_cast<double>(T);
-    while (r + 1 < T && before + time[r] < target) before += time[r++];
-    const double at = frac[r] + (frac[r + 1] - frac[r]) * (target - before) / time[r];
-    next[t] = 0.5 * (frac[t] + at);
-  }
-  frac = next;
-  return true;
-}
-
-}  // namespace
-
-// Every Owned::kBalanceEvery steps: the body ranges are moved toward equal measured times
-// per thread (a thread waiting at the barrier or at the region's end is time lost; the cause
-// may be the data or the core, e.g. a busy host's sibling thread).
+// Every Owned::kBalanceEvery steps: the cuts move toward the least step time the two
+// passes' measured times per range predict (balance.hpp; a thread waiting at the barrier or
+// at the region's end is time lost; the cause may be the data or the core, e.g. a busy
+// host's sibling thread).
 void World::rebalance_owned() {
   bool moved;
   if (settings.partition_shuffle_seed != 0) {
@@ -1735,11 +1658,47 @@ void World::rebalance_owned() {
     std::sort(f.begin() + 1, f.end() - 1);
     moved = true;
   } else {
-    moved = balance_cuts(owned_.body_frac, owned_.range_time);
+    std::vector<double> contact, body;
+    for (const Owned::RangeState& st : owned_.range) {
+      contact.push_back(st.contact_s);
+      body.push_back(st.body_s);
+    }
+    moved = detail::balance_phase_cuts(owned_.body_frac, contact, body);
   }
-  std::fill(owned_.range_time.begin(), owned_.range_time.end(), 0.0);
+  for (Owned::RangeState& st : owned_.range) st.contact_s = st.body_s = 0.0;
   owned_.steps_timed = 0;
   if (moved) partition_owned();
+}
+
+void World::Owned::wait_block(std::size_t blk, std::uint64_t v) const {
+  // The part waited for is normally done already (it is its range's first work); on an
+  // oversubscribed host its thread may not be running, so the wait yields after a while.
+  for (int spins = 0; block_progress[blk].v.load(std::memory_order_acquire) != v; ++spins) {
+    if (spins < 4096) {
+#if defined(__x86_64__) || defined(__i386__)
+      __builtin_ia32_pause();
+#endif
+    } else {
+      std::this_thread::yield();
+    }
+  }
+}
+
+World::ThreadProfile World::thread_profile() const {
+  ThreadProfile p;
+  for (const Owned::RangeState& st : owned_.range) {
+    p.contact_s.push_back(st.total_contact_s);
+    p.body_s.push_back(st.total_body_s);
+  }
+  p.region_s = region_s_;
+  p.steps = region_steps_;
+  return p;
+}
+
+void World::reset_thread_profile() {
+  for (Owned::RangeState& st : owned_.range) st.total_contact_s = st.total_body_s = 0.0;
+  region_s_ = 0.0;
+  region_steps_ = 0;
 }
 
 void World::update_walls() {

@@ -4,6 +4,7 @@
 // protocols in experiments/ drive it stage by stage.
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -73,15 +74,10 @@ struct WorldSettings {
   return fraction * (mean < 2.0 * rmin ? mean : 2.0 * rmin);
 }
 
-// Deterministic wall reductions: a partial sum {fn, k, f} of a wall's ball contacts, and
-// one ball's contact with a wall {fn, kn, force on the ball}.
+// Deterministic wall reductions: a partial sum {fn, k, f} of a wall's ball contacts.
 struct WallPartial {
   double fn = 0, k = 0;
   Vec3 f;
-};
-struct WallHit {
-  double fn = 0, k = 0;
-  Vec3 fb;
 };
 namespace detail {
 struct SlotCtx;
@@ -166,6 +162,16 @@ class World {
   const BallContacts& contacts() const { return contacts_; }
   long rebuilds() const { return rebuilds_; }
   const GuardMonitor& guards() const { return guards_; }
+  // Where the multi-thread steps' time went, summed since the last reset (for benchmarks;
+  // wall-clock, so not deterministic): per range, its contact pass and its body pass; the
+  // parallel regions whole; and the steps counted. A one-thread step adds nothing.
+  struct ThreadProfile {
+    std::vector<double> contact_s, body_s;
+    double region_s = 0.0;
+    long steps = 0;
+  };
+  ThreadProfile thread_profile() const;
+  void reset_thread_profile();
 
   // Diagnostics computed on demand (each a pass over bodies or contacts, deterministic).
   double coordination_number() const;  // mean contacts per ball (ball-ball touching or bonded)
@@ -274,11 +280,6 @@ class World {
   std::vector<WallPartial> wall_partials_;
   std::vector<WallPartial> wall_sums_;
   void sum_wall_blocks();
-  // The bodies near a wall (ascending), each body's index in that list, and per listed body
-  // its wall contacts of the step and a bit per wall touched (the owned step's store).
-  std::vector<std::uint32_t> wall_list_, wall_slot_;
-  std::vector<WallHit> wall_hits_;
-  std::vector<std::uint8_t> wall_touched_;
   // The owned multi-thread step (world.cpp, owned_step): per range a body range, its slot
   // range and the crossing slots (j owned by this range, i by an earlier one) that reach
   // its bodies, with a copy of their state that the range's own kernel pass reads; rebuilt
@@ -303,11 +304,35 @@ class World {
     std::vector<std::uint32_t> halo_src;
     std::vector<std::vector<std::uint32_t>> halo_out;
     std::vector<std::uint32_t> jmap;
-    std::vector<long> bad_slot, bad_body, broken;
-    std::vector<double> max_d2;
-    // The cuts as fractions of the bodies (kept over rebuilds), and the time each range
-    // took since the last rebalance.
-    std::vector<double> body_frac, range_time;
+    // What a range's passes report, a cache line per range (written by its thread only):
+    // the first bad slot or body, the bonds broken, the largest squared displacement, the
+    // time of each pass since the last rebalance, and the same summed for thread_profile().
+    struct alignas(64) RangeState {
+      long bad_slot = 0, bad_body = 0, broken = 0;
+      double max_d2 = 0.0, contact_s = 0.0, body_s = 0.0, total_contact_s = 0.0,
+             total_body_s = 0.0;
+    };
+    std::vector<RangeState> range;
+    // Per reduction block, how far its wall partials have been formed in this step: the
+    // step's stamp (epoch << 32) | the next body to add. A range's part of a block a cut
+    // splits publishes it; the next range's part waits for it.
+    struct alignas(64) BlockProgress {
+      std::atomic<std::uint64_t> v{0};
+      BlockProgress() = default;
+      BlockProgress(const BlockProgress& o) : v(o.v.load(std::memory_order_relaxed)) {}
+      BlockProgress& operator=(const BlockProgress& o) {
+        v.store(o.v.load(std::memory_order_relaxed), std::memory_order_relaxed);
+        return *this;
+      }
+    };
+    std::vector<BlockProgress> block_progress;
+    std::uint64_t epoch = 0;  // owned steps taken; stamps never repeat across steps
+    void publish_block(std::size_t blk, std::uint64_t v) {
+      block_progress[blk].v.store(v, std::memory_order_release);
+    }
+    void wait_block(std::size_t blk, std::uint64_t v) const;
+    // The cuts as fractions of the bodies (kept over rebuilds).
+    std::vector<double> body_frac;
     int steps_timed = 0;
     // Range t's sink in the sums, a cache line clear of the bodies and of the other sinks;
     // the sums hold sink(n, T) entries.
@@ -316,6 +341,8 @@ class World {
     }
   };
   Owned owned_;
+  double region_s_ = 0.0;  // thread_profile()
+  long region_steps_ = 0;
   // The contact kernel's packed copies of the bodies, read as whole records (lanes.hpp,
   // gather4): x, y, z, radius and v, 0, omega, 0 per body. Written in full at each step()
   // call (bodies may have been changed between calls) and kept by the body updates.
