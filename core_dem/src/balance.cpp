@@ -8,6 +8,10 @@ namespace demcal::dem::detail {
 
 namespace {
 
+// Cuts predicted within this fraction of the least step time stay (a new partition is not
+// free: the crossing slots' copies and the halo are made afresh).
+constexpr double kDeadBand = 0.02;
+
 // The work of one pass from body fraction 0 to x, each range's time spread evenly over it.
 double work_up_to(const std::vector<double>& frac, const std::vector<double>& time, double x) {
   double w = 0.0;
@@ -64,18 +68,17 @@ double predicted_step_time(const std::vector<double>& frac, const std::vector<do
                            const std::vector<double>& body, const std::vector<double>& cuts) {
   double worst_c = 0.0, worst_b = 0.0;
   for (std::size_t r = 0; r + 1 < cuts.size(); ++r) {
-    worst_c = std::max(worst_c, work_up_to(frac, contact, cuts[r + 1]) -
-                                    work_up_to(frac, contact, cuts[r]));
-    worst_b = std::max(worst_b,
-                       work_up_to(frac, body, cuts[r + 1]) - work_up_to(frac, body, cuts[r]));
+    worst_c = std::max(worst_c,
+                       work_up_to(frac, contact, cuts[r + 1]) - work_up_to(frac, contact, cuts[r]));
+    worst_b =
+        std::max(worst_b, work_up_to(frac, body, cuts[r + 1]) - work_up_to(frac, body, cuts[r]));
   }
   return worst_c + worst_b;
 }
 
 bool balance_phase_cuts(std::vector<double>& frac, const std::vector<double>& contact,
                         const std::vector<double>& body) {
-  if (!usable(frac, contact) || !usable(frac, body) || contact.size() != body.size())
-    return false;
+  if (!usable(frac, contact) || !usable(frac, body) || contact.size() != body.size()) return false;
   const std::size_t T = contact.size();
   double total_c = 0.0, total_b = 0.0;
   for (std::size_t r = 0; r < T; ++r) {
@@ -89,8 +92,8 @@ bool balance_phase_cuts(std::vector<double>& frac, const std::vector<double>& co
     // that balances the contact pass, the one that balances the body pass and the current
     // cut (where the densities change); the least is at one of them (at the ends, where one
     // range holds all, it is the most).
-    for (const double c : {fraction_at(frac, contact, 0.5 * total_c),
-                           fraction_at(frac, body, 0.5 * total_b)}) {
+    for (const double c :
+         {fraction_at(frac, contact, 0.5 * total_c), fraction_at(frac, body, 0.5 * total_b)}) {
       cuts = {frac[0], c, frac[2]};
       const double time = predicted_step_time(frac, contact, body, cuts);
       if (time < best_time) {
@@ -98,7 +101,8 @@ bool balance_phase_cuts(std::vector<double>& frac, const std::vector<double>& co
         best = cuts;
       }
     }
-    if (predicted_step_time(frac, contact, body, frac) < 1.02 * best_time) return false;
+    if (predicted_step_time(frac, contact, body, frac) < (1.0 + kDeadBand) * best_time)
+      return false;
     frac[1] = 0.5 * (frac[1] + best[1]);
     return true;
   }
@@ -124,11 +128,11 @@ bool balance_phase_cuts(std::vector<double>& frac, const std::vector<double>& co
   for (int k = 0; k <= kGrid; ++k) try_cap(c_lo + step * k);
   double c_best = 0.0;
   for (std::size_t r = 0; r < T; ++r)
-    c_best = std::max(c_best, work_up_to(frac, contact, best[r + 1]) -
-                                  work_up_to(frac, contact, best[r]));
+    c_best = std::max(c_best,
+                      work_up_to(frac, contact, best[r + 1]) - work_up_to(frac, contact, best[r]));
   for (int k = -kGrid; k <= kGrid; ++k)
     try_cap(std::max(c_lo, c_best + step * static_cast<double>(k) / kGrid));
-  if (predicted_step_time(frac, contact, body, frac) < 1.02 * best_time) return false;
+  if (predicted_step_time(frac, contact, body, frac) < (1.0 + kDeadBand) * best_time) return false;
   for (std::size_t t = 1; t < T; ++t) frac[t] = 0.5 * (frac[t] + best[t]);
   return true;
 }

@@ -18,8 +18,9 @@ double predicted_step_time(const std::vector<double>& frac, const std::vector<do
                            const std::vector<double>& body, const std::vector<double>& cuts);
 
 // Moves the cuts half-way (so that noise in one window does not swing them) toward the cuts
-// to which the model gives the least step time. Returns false, leaving frac as it is, when the current cuts are within 2 % of that
-// (a new partition is not free), or a time or range is not usable (zero or not finite).
+// to which the model gives the least step time. Returns false, leaving frac as it is, when
+// the current cuts are predicted within 2 % of that (a new partition is not free; 0.5 % was
+// no faster: 5k bench, session 23), or a time or range is not usable (zero or not finite).
 bool balance_phase_cuts(std::vector<double>& frac, const std::vector<double>& contact,
                         const std::vector<double>& body);
 
