@@ -16,6 +16,9 @@
 #include <thread>
 
 #include "demcal/dem/balance.hpp"
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 #include "demcal/dem/lanes.hpp"
 #include "demcal/dem/local_damping.hpp"
 #include "demcal/dem/shear_rotation.hpp"
@@ -1406,10 +1409,6 @@ void World::owned_step() {
       for (std::size_t t = tid; t < T; t += team) {
         const double t0 = omp_get_wtime();
         const std::vector<std::uint32_t>& out = owned_.halo_out[t];
-        for (const std::uint32_t e : out) {
-          __builtin_prefetch(sx.kp + 4 * (n + e), 1);
-          __builtin_prefetch(sx.kv + 8 * (n + e), 1);
-        }
         double max_d2 = 0.0;
         long bad_b = none;
         const std::size_t b0 = owned_.body_begin[t], b1 = owned_.body_begin[t + 1];
@@ -1438,8 +1437,14 @@ void World::owned_step() {
           part_of(lo, std::min(tail_lo, lo + kBlock));
         if (head_end > b0) part_of(b0, head_end);
         // The range's bodies into the halo entries other ranges read, in one run at the end
-        // (the writes would otherwise wait on lines the other cores hold).
-        for (const std::uint32_t e : out) copy_halo_entry(n, e);
+        // (the writes would otherwise wait on lines the other cores hold), as streaming
+        // stores: an entry's lines are written whole, so they need not be fetched from the
+        // core that read them last (5k, 2 threads, 170-194 ns handoff: the body pass 3-4 us
+        // shorter than with plain stores after a prefetch for writing).
+        for (const std::uint32_t e : out) stream_halo_entry(n, e);
+#if defined(__SSE2__)
+        _mm_sfence();  // streaming stores are weakly ordered: before the region's end
+#endif
         Owned::RangeState& st = owned_.range[t];
         st.bad_body = bad_b;
         st.max_d2 = max_d2;
@@ -1507,6 +1512,20 @@ void World::copy_cross_state(std::size_t t) {
 
 // The halo entries from their bodies' records (after anything that wrote the records
 // outside the owned region's pass 2).
+// copy_halo_entry with streaming stores (the caller fences).
+void World::stream_halo_entry(std::size_t n, std::size_t e) {
+#if defined(__SSE2__)
+  const double* sp = kin_pos_[owned_.halo_src[e]].v;
+  const double* sv = kin_vel_[owned_.halo_src[e]].v;
+  double* dp = kin_pos_[n + e].v;
+  double* dv = kin_vel_[n + e].v;
+  for (int k = 0; k < 4; k += 2) _mm_stream_pd(dp + k, _mm_load_pd(sp + k));
+  for (int k = 0; k < 8; k += 2) _mm_stream_pd(dv + k, _mm_load_pd(sv + k));
+#else
+  copy_halo_entry(n, e);
+#endif
+}
+
 void World::refresh_halo() {
   if (!owned_.valid) return;
   const std::size_t n = bodies.size();

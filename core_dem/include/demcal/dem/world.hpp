@@ -364,6 +364,7 @@ class World {
     kin_pos_[n + e] = kin_pos_[owned_.halo_src[e]];
     kin_vel_[n + e] = kin_vel_[owned_.halo_src[e]];
   }
+  void stream_halo_entry(std::size_t n, std::size_t e);
   void rebalance_owned();
   template <bool Bonds, bool Rotation, bool WithClumps>
   void owned_step();
