@@ -1343,11 +1343,12 @@ void World::sum_wall_blocks() {
 //     from the same inputs, with the same bits: the copy, taken when the partition is made,
 //     is stepped like the slots it copies and stays equal to them.
 //  2. (one barrier; an overlap stops the step here, before anything moves) each range
-//     integrates its bodies (whole reduction blocks form their wall partials as integrate()
-//     does, blocks a cut splits store wall contacts per (body, wall)), then writes its
+//     integrates its bodies, forming the wall partials of its reduction blocks as
+//     integrate() does; a block a cut splits is formed part by part in range order, each
+//     part after the one before it (Owned::wait_block / publish_block); then it writes its
 //     bodies' records into the halo entries that other ranges read (Owned::halo_out);
-//  3. after the region the split blocks' partials are formed and the wall sums taken in the
-//     fixed-block order of integrate(); then, every kBalanceEvery steps, the cuts move.
+//  3. after the region the wall sums are taken in the fixed-block order of integrate();
+//     then, every kBalanceEvery steps, the cuts move.
 // The halo is written only in pass 2 and read only in pass 1, the slots and their copies are
 // written only in pass 1, so the barrier and the region's end order them.
 template <bool Bonds, bool Rotation, bool WithClumps>
@@ -1361,6 +1362,7 @@ void World::owned_step() {
   const long none = std::numeric_limits<long>::max();
   slot_active_.resize(C.size());
   slot_listed_.resize(C.size());
+  // Unique within 2^32 owned steps (then the epoch wraps).
   const std::uint64_t stamp = (++owned_.epoch & 0xffffffffu) << 32;
   const double region0 = omp_get_wtime();
   // The team may be smaller than nt (a nested region, e.g. inside a parallel loop over tests,
@@ -1409,7 +1411,7 @@ void World::owned_step() {
       for (std::size_t t = tid; t < T; t += team) {
         const double t0 = omp_get_wtime();
         const std::vector<std::uint32_t>& out = owned_.halo_out[t];
-        double max_d2 = 0.0;
+        double max_d2 = 0.0, waited = 0.0;
         long bad_b = none;
         const std::size_t b0 = owned_.body_begin[t], b1 = owned_.body_begin[t + 1];
         // Block by block (integrate()'s kBlock), each block's wall partials formed in body
@@ -1422,7 +1424,7 @@ void World::owned_step() {
           const std::size_t blk = lo / kBlock;
           WallPartial* part = wall_partials_.data() + blk * std::max<std::size_t>(nw, 1);
           const bool first = lo == blk * kBlock;
-          if (!first) owned_.wait_block(blk, stamp | lo);
+          if (!first) waited += owned_.wait_block(blk, stamp | lo);
           detail::integrate_block<Rotation, WithClumps>(lo, hi, bx, part, nw, first, max_d2,
                                                         bad_b);
           if (hi < std::min(n, (blk + 1) * kBlock)) owned_.publish_block(blk, stamp | hi);
@@ -1438,9 +1440,11 @@ void World::owned_step() {
         if (head_end > b0) part_of(b0, head_end);
         // The range's bodies into the halo entries other ranges read, in one run at the end
         // (the writes would otherwise wait on lines the other cores hold), as streaming
-        // stores: an entry's lines are written whole, so they need not be fetched from the
-        // core that read them last (5k, 2 threads, 170-194 ns handoff: the body pass 3-4 us
-        // shorter than with plain stores after a prefetch for writing).
+        // stores: a velocity record is a whole line, and two position records share one,
+        // mostly written by the same range (the entries a range writes are runs), so the
+        // lines need not be fetched from the core that read them last (5k, 2 threads,
+        // 170-194 ns handoff: the body pass 3-4 us shorter than with plain stores after a
+        // prefetch for writing).
         for (const std::uint32_t e : out) stream_halo_entry(n, e);
 #if defined(__SSE2__)
         _mm_sfence();  // streaming stores are weakly ordered: before the region's end
@@ -1448,7 +1452,8 @@ void World::owned_step() {
         Owned::RangeState& st = owned_.range[t];
         st.bad_body = bad_b;
         st.max_d2 = max_d2;
-        const double dt = omp_get_wtime() - t0;
+        // The balance sees the range's own work, not its wait on the range before it.
+        const double dt = omp_get_wtime() - t0 - waited;
         st.body_s += dt;
         st.total_body_s += dt;
       }
@@ -1461,10 +1466,12 @@ void World::owned_step() {
   for (const Owned::RangeState& st : owned_.range) {
     bad = std::min(bad, st.bad_slot);
     bonds_broken_ += st.broken;
-    if (bad != none) continue;  // pass 2 did not run
-    bad_b = std::min(bad_b, st.bad_body);
-    max_d2 = std::max(max_d2, st.max_d2);
   }
+  if (bad == none)  // else pass 2 did not run
+    for (const Owned::RangeState& st : owned_.range) {
+      bad_b = std::min(bad_b, st.bad_body);
+      max_d2 = std::max(max_d2, st.max_d2);
+    }
   if (bad != none) {
     std::fill(acc_force_.begin(), acc_force_.end(), Vec3{});
     std::fill(acc_torque_.begin(), acc_torque_.end(), Vec3{});
@@ -1510,8 +1517,6 @@ void World::copy_cross_state(std::size_t t) {
   }
 }
 
-// The halo entries from their bodies' records (after anything that wrote the records
-// outside the owned region's pass 2).
 // copy_halo_entry with streaming stores (the caller fences).
 void World::stream_halo_entry(std::size_t n, std::size_t e) {
 #if defined(__SSE2__)
@@ -1526,6 +1531,8 @@ void World::stream_halo_entry(std::size_t n, std::size_t e) {
 #endif
 }
 
+// The halo entries from their bodies' records (after anything that wrote the records
+// outside the owned region's pass 2).
 void World::refresh_halo() {
   if (!owned_.valid) return;
   const std::size_t n = bodies.size();
@@ -1545,7 +1552,11 @@ void World::build_owned(int nt) {
   }
   owned_.threads = nt;
   // The summed times are kept over rebuilds (a run may have many) while the count holds.
-  if (owned_.range.size() != T) owned_.range.assign(T, Owned::RangeState{});
+  if (owned_.range.size() != T) {
+    owned_.range.assign(T, Owned::RangeState{});
+    region_s_ = 0.0;
+    region_steps_ = 0;
+  }
   for (Owned::RangeState& st : owned_.range) st.contact_s = st.body_s = 0.0;
   owned_.steps_timed = 0;
   owned_.block_progress.resize((bodies.size() + kBlock - 1) / kBlock);
@@ -1662,10 +1673,9 @@ void World::partition_owned() {
   refresh_halo();
 }
 
-// Every Owned::kBalanceEvery steps: the cuts move toward the least step time the two
-// passes' measured times per range predict (balance.hpp; a thread waiting at the barrier or
-// at the region's end is time lost; the cause may be the data or the core, e.g. a busy
-// host's sibling thread).
+// Every Owned::kBalanceEvery steps: the body ranges are moved toward equal measured times
+// per thread (balance.hpp; a thread waiting at the barrier or at the region's end is time
+// lost; the cause may be the data or the core, e.g. a busy host's sibling thread).
 void World::rebalance_owned() {
   bool moved;
   if (settings.partition_shuffle_seed != 0) {
@@ -1677,23 +1687,24 @@ void World::rebalance_owned() {
     std::sort(f.begin() + 1, f.end() - 1);
     moved = true;
   } else {
-    std::vector<double> contact, body;
-    for (const Owned::RangeState& st : owned_.range) {
-      contact.push_back(st.contact_s);
-      body.push_back(st.body_s);
-    }
-    moved = detail::balance_phase_cuts(owned_.body_frac, contact, body);
+    std::vector<double> time;
+    for (const Owned::RangeState& st : owned_.range) time.push_back(st.contact_s + st.body_s);
+    moved = detail::balance_cuts(owned_.body_frac, time);
   }
   for (Owned::RangeState& st : owned_.range) st.contact_s = st.body_s = 0.0;
   owned_.steps_timed = 0;
   if (moved) partition_owned();
 }
 
-void World::Owned::wait_block(std::size_t blk, std::uint64_t v) const {
-  // The part waited for is normally done already (it is its range's first work); on an
-  // oversubscribed host its thread may not be running, so the wait yields after a while.
-  for (int spins = 0; block_progress[blk].v.load(std::memory_order_acquire) != v; ++spins) {
+double World::Owned::wait_block(std::size_t blk, std::uint64_t v) const {
+  // The part waited for is normally done already (it is its range's first work, unless
+  // that range lies inside the block and waits itself); on an oversubscribed host its
+  // thread may not be running, so the wait yields after a while. Returns the time waited.
+  if (block_progress[blk].v.load(std::memory_order_acquire) == v) return 0.0;
+  const double t0 = omp_get_wtime();
+  for (int spins = 0; block_progress[blk].v.load(std::memory_order_acquire) != v;) {
     if (spins < 4096) {
+      ++spins;
 #if defined(__x86_64__) || defined(__i386__)
       __builtin_ia32_pause();
 #endif
@@ -1701,6 +1712,7 @@ void World::Owned::wait_block(std::size_t blk, std::uint64_t v) const {
       std::this_thread::yield();
     }
   }
+  return omp_get_wtime() - t0;
 }
 
 World::ThreadProfile World::thread_profile() const {

@@ -6,6 +6,7 @@
 
 #include <atomic>
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -308,7 +309,7 @@ class World {
     // the first bad slot or body, the bonds broken, the largest squared displacement, the
     // time of each pass since the last rebalance, and the same summed for thread_profile().
     struct alignas(64) RangeState {
-      long bad_slot = 0, bad_body = 0, broken = 0;
+      long bad_slot = std::numeric_limits<long>::max(), bad_body = bad_slot, broken = 0;
       double max_d2 = 0.0, contact_s = 0.0, body_s = 0.0, total_contact_s = 0.0,
              total_body_s = 0.0;
     };
@@ -326,11 +327,11 @@ class World {
       }
     };
     std::vector<BlockProgress> block_progress;
-    std::uint64_t epoch = 0;  // owned steps taken; stamps never repeat across steps
+    std::uint64_t epoch = 0;  // owned steps taken (the stamps' upper half)
     void publish_block(std::size_t blk, std::uint64_t v) {
       block_progress[blk].v.store(v, std::memory_order_release);
     }
-    void wait_block(std::size_t blk, std::uint64_t v) const;
+    double wait_block(std::size_t blk, std::uint64_t v) const;  // returns the time waited
     // The cuts as fractions of the bodies (kept over rebuilds).
     std::vector<double> body_frac;
     int steps_timed = 0;
