@@ -1367,7 +1367,8 @@ void World::owned_step() {
   const double region0 = omp_get_wtime();
   // The team may be smaller than nt (a nested region, e.g. inside a parallel loop over tests,
   // gets one thread): each thread then takes ranges tid, tid + team, ...
-#pragma omp parallel num_threads(nt)
+  const int asked = settings.team_cap > 0 ? std::min(nt, settings.team_cap) : nt;
+#pragma omp parallel num_threads(asked)
   {
     const std::size_t tid = static_cast<std::size_t>(omp_get_thread_num());
     const std::size_t team = static_cast<std::size_t>(omp_get_num_threads());

@@ -140,11 +140,12 @@ TEST(Assembly, BitwiseIdenticalAtOneAndTwoThreads) {
     World w;
     std::vector<double> walls;  // every plane's normal force after each step
   };
-  auto run = [](int threads, unsigned shuffle = 0, int threads_between = 0) {
+  auto run = [](int threads, unsigned shuffle = 0, int threads_between = 0, int team_cap = 0) {
     Run r;
     World& w = r.w;
     w.settings.threads = threads;  // explicit: small scenes would run serial by default
     w.settings.partition_shuffle_seed = shuffle;
+    w.settings.team_cap = team_cap;
     w.ball_law.effective_modulus = 1e8;
     w.ball_law.friction = 0.5;
     ParallelBondLaw b;
@@ -179,10 +180,20 @@ TEST(Assembly, BitwiseIdenticalAtOneAndTwoThreads) {
   };
   const Run a = run(1);
   const std::size_t n = a.w.bodies.size();
-  for (const auto& [threads, shuffle] : {std::pair{2, 0u}, {3, 0u}, {3, 11u}}) {
-    // 3: uneven body ranges and two range boundaries.
-    SCOPED_TRACE(::testing::Message() << "shuffle seed " << shuffle);
-    const Run b = run(threads, shuffle);
+  struct Case {
+    int threads;
+    unsigned shuffle;
+    int team_cap;
+  };
+  // 3: uneven body ranges and two range boundaries. A team of 2 or 1 for 3 ranges: a thread
+  // takes ranges t, t + team, ... in turn, and a split block's parts must still go in range
+  // order (a part waits for the one before it, which another thread may hold).
+  const std::vector<Case> cases{{2, 0u, 0}, {3, 0u, 0}, {3, 11u, 0}, {3, 11u, 2}, {3, 5u, 1}};
+  for (const Case& k : cases) {
+    const int threads = k.threads;
+    SCOPED_TRACE(::testing::Message()
+                 << "shuffle seed " << k.shuffle << ", team cap " << k.team_cap);
+    const Run b = run(threads, k.shuffle, 0, k.team_cap);
     ASSERT_EQ(n, b.w.bodies.size());
     EXPECT_EQ(std::memcmp(a.w.bodies.pos.data(), b.w.bodies.pos.data(), sizeof(Vec3) * n), 0)
         << threads << " threads";

@@ -59,6 +59,10 @@ struct WorldSettings {
   // cuts at random from this seed instead (empty ranges included), so a test can show that
   // any split gives the same bits. Tests only.
   unsigned partition_shuffle_seed = 0;
+  // Non-zero: the multi-thread step's team has at most this many threads, fewer than its
+  // ranges, so a thread takes several ranges in turn (as when OpenMP grants fewer threads
+  // than asked). Tests only.
+  int team_cap = 0;
   GuardSettings guards;  // escape, servo and energy guards between steps (guards.hpp)
 };
 
