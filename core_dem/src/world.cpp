@@ -1365,8 +1365,10 @@ void World::owned_step() {
   // Unique within 2^32 owned steps (then the epoch wraps).
   const std::uint64_t stamp = (++owned_.epoch & 0xffffffffu) << 32;
   const double region0 = omp_get_wtime();
-  // The team may be smaller than nt (a nested region, e.g. inside a parallel loop over tests,
-  // gets one thread): each thread then takes ranges tid, tid + team, ...
+  // The team may be smaller than nt (OpenMP may grant fewer threads than asked, and tests
+  // cap it with settings.team_cap; a region nested where it cannot get threads takes the
+  // one-thread path instead, step_threads()): each thread then takes ranges tid, tid + team,
+  // ... in rising order, so a split block's part waits only on ranges that can proceed.
   const int asked = settings.team_cap > 0 ? std::min(nt, settings.team_cap) : nt;
 #pragma omp parallel num_threads(asked)
   {
