@@ -30,12 +30,13 @@ const std::vector<Fidelity>& levels() {
       // name, D, H, matrix d, max d, inertial-number limit, solid-fraction scale
       // [, shear overlap fraction]
       {"ci", 0.08, 0.16, 10e-3, 16e-3, 2.5e-3, 0.80},     // ~ 500 balls
-      // The calibration level: its solid-fraction and bond-gap factors were picked from a
-      // small grid by the fidelity study against the standard reference
-      // (reports/fidelity/levels/).
+      // The calibration level: its solid-fraction and bond-gap factors (session 21) and its
+      // wall-friction factor (session 24) were picked from small grids by the fidelity study
+      // against the standard reference (reports/fidelity/levels/).
       {.name = "calib", .specimen_diameter = 0.10, .specimen_height = 0.20,
        .matrix_ball_diameter = 10e-3, .max_ball_diameter = 20e-3, .max_inertial_number = 3e-3,
-       .solid_fraction_scale = 0.82, .bond_gap_scale = 1.5},  // ~ 1,000 balls
+       .solid_fraction_scale = 0.82, .bond_gap_scale = 1.5,
+       .wall_friction_scale = 0.8},  // ~ 1,000 balls
       {"fast", 0.12, 0.24, 10e-3, 24e-3, 3e-3, 0.82},     // ~ 1,700 balls
       {"standard", 0.20, 0.40, 8e-3, 33e-3, 1e-3, 0.88},  // ~ 13,000 balls
       {"high", 0.305, 0.61, 7e-3, 51.2e-3, 1e-3, 0.95},   // ~ 68,000 balls

@@ -32,7 +32,7 @@ dem::World build_triaxial_world(const Scene& scene, const Specimen& spec) {
   // relieved by consolidation, so the overlap guard is strict only while shearing.
   w.settings.max_overlap_fraction = 1.0;
   w.ball_law = scene.materials.ball_ball;
-  add_triaxial_walls(w, spec.cylinder_radius, spec.height, scene.materials.ball_facet);
+  add_triaxial_walls(w, spec.cylinder_radius, spec.height, installed_wall_law(scene));
   add_specimen_bodies(w, spec, scene.materials.density);
   return w;
 }

@@ -40,7 +40,7 @@ dem::World specimen_world(const Scene& scene, const Specimen& spec, bool walls) 
   w.settings.dt_safety = scene.numerics.timestep_safety;
   w.ball_law = scene.materials.ball_ball;
   w.bond_law = scene.materials.bond;
-  if (walls) add_triaxial_walls(w, spec.cylinder_radius, spec.height, scene.materials.ball_facet);
+  if (walls) add_triaxial_walls(w, spec.cylinder_radius, spec.height, installed_wall_law(scene));
   for (std::size_t b = 0; b < spec.pos.size(); ++b)
     w.bodies.add_sphere(spec.pos[b], spec.radius[b], scene.materials.density);
   return w;
@@ -97,6 +97,7 @@ TEST(TriaxialSpecimen, LevelBondGapScaleWidensTheScenesGap) {
   const Scene calib = testing::group_b(
       {{"specimen.fidelity", "calib"}, {"protocol.max_axial_strain", "0.0005"}});
   ASSERT_EQ(calib.specimen.fidelity.bond_gap_scale, 1.5);
+  ASSERT_EQ(calib.specimen.fidelity.wall_friction_scale, 0.8);
   const auto spec = testing::cached_specimen(calib);
   Scene direct = calib;
   direct.specimen.fidelity.bond_gap_scale = 1.0;
@@ -111,6 +112,36 @@ TEST(TriaxialSpecimen, LevelBondGapScaleWidensTheScenesGap) {
   EXPECT_GT(a.summary.bonds_installed, c.summary.bonds_installed);
   std::printf("calib: %ld balls, %ld bonds at the scaled gap, %ld at the scene's\n",
               a.summary.balls, a.summary.bonds_installed, c.summary.bonds_installed);
+}
+
+// Reference: the same run with the product friction given directly. A level's wall-friction
+// scale multiplies the walls' friction (platens and cylinder) before consolidation: a scale s
+// with the scene's 0.3 runs bit for bit as scale 1 with 0.3 s, and not as the scene's 0.3.
+TEST(TriaxialSpecimen, LevelWallFrictionScaleMultipliesTheWallsFriction) {
+  Scene scaled = testing::group_b({{"protocol.max_axial_strain", "0.002"}});
+  ASSERT_EQ(scaled.specimen.fidelity.wall_friction_scale, 1.0);  // ci leaves it
+  ASSERT_GT(scaled.materials.ball_facet.friction, 0.0);
+  const auto spec = testing::cached_specimen(scaled);
+  scaled.specimen.fidelity.wall_friction_scale = 0.5;
+  Scene direct = scaled;
+  direct.specimen.fidelity.wall_friction_scale = 1.0;
+  direct.materials.ball_facet.friction = scaled.materials.ball_facet.friction * 0.5;
+  Scene unscaled = scaled;
+  unscaled.specimen.fidelity.wall_friction_scale = 1.0;
+  EXPECT_EQ(installed_wall_law(scaled).friction, direct.materials.ball_facet.friction);
+  EXPECT_EQ(installed_wall_law(scaled).effective_modulus,
+            scaled.materials.ball_facet.effective_modulus);
+  const TriaxialResult a = run_triaxial(scaled, {.sigma_3 = 0.8e6}, spec);
+  const TriaxialResult b = run_triaxial(direct, {.sigma_3 = 0.8e6}, spec);
+  const TriaxialResult c = run_triaxial(unscaled, {.sigma_3 = 0.8e6}, spec);
+  ASSERT_TRUE(a.ok && b.ok && c.ok) << a.failure << b.failure << c.failure;
+  ASSERT_GT(a.series.size(), 2u);
+  EXPECT_EQ(a.series.sigma_1, b.series.sigma_1);
+  EXPECT_EQ(a.series.eps_v, b.series.eps_v);
+  EXPECT_EQ(a.summary.steps, b.summary.steps);
+  EXPECT_NE(a.series.sigma_1, c.series.sigma_1);
+  std::printf("wall friction x0.5: sigma_1 at the end %.6g Pa, at the scene's friction %.6g Pa\n",
+              a.series.sigma_1.back(), c.series.sigma_1.back());
 }
 
 // Reference: PFC porosity 1 - sum(4/3 pi r^3) / (pi R^2 H) recomputed from the positions and

@@ -51,6 +51,13 @@ struct Fidelity {
   // with the scene's gap bonds fewer neighbours per ball than the reference does; `calib`
   // widens its gap by a factor picked by the fidelity study (reports/fidelity/levels/).
   double bond_gap_scale = 1.0;
+  // The walls' friction (platens and cylinder, materials.ball_facet) is multiplied by this
+  // while the specimen is consolidated and sheared. A rough wall locks the layer of balls
+  // that touches it; with coarser balls in a smaller specimen that layer is a larger part of
+  // it (a matrix ball is 5 % of calib's height and 20 % of its radius, against 2 % and 8 % at
+  // standard), so the same friction adds more strength. `calib` scales it by a factor picked
+  // by the fidelity study (reports/fidelity/levels/wall_friction/).
+  double wall_friction_scale = 1.0;
 };
 
 // The PFC porosity a level generates for a scene porosity n: 1 - scale (1 - n).
@@ -173,6 +180,14 @@ struct Scene {
 // The gap the bonds are installed with: the scene's, times the level's bond_gap_scale.
 inline double installed_bond_gap(const Scene& s) {
   return s.materials.bond_gap * s.specimen.fidelity.bond_gap_scale;
+}
+
+// The walls' contact law as installed: the scene's ball_facet, its friction times the
+// level's wall_friction_scale.
+inline dem::LinearLaw installed_wall_law(const Scene& s) {
+  dem::LinearLaw law = s.materials.ball_facet;
+  law.friction *= s.specimen.fidelity.wall_friction_scale;
+  return law;
 }
 
 // Parses and validates a scene document. All problems are collected and thrown at once as

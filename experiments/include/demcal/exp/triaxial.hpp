@@ -94,7 +94,8 @@ std::shared_ptr<const Specimen> generate_specimen(const Scene& scene,
 std::string specimen_key(const Scene& scene);
 
 // The cell as run_triaxial builds it before its first step: the scene's numerics and
-// ball-ball law, the platens and cylinder with the ball-facet law, the specimen's bodies.
+// ball-ball law, the platens and cylinder with the installed wall law (installed_wall_law:
+// the ball-facet law, its friction scaled by the level), the specimen's bodies.
 dem::World build_triaxial_world(const Scene& scene, const Specimen& spec);
 
 TriaxialResult run_triaxial(const Scene& scene, const TriaxialRequest& request,
