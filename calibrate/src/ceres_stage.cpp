@@ -72,6 +72,11 @@ StageResult run_ceres_stage(Objective& objective, const Point& start,
   solver.function_tolerance = options.function_tolerance;
   solver.parameter_tolerance = options.parameter_tolerance;
   solver.gradient_tolerance = 1e-12;
+  // No projected line search. On a bounded problem Ceres' trust region runs one before every
+  // candidate, and it asks for the gradient at each trial step: a whole Jacobian batch (1 + 2n
+  // DEM evaluations) where the trust-region test needs one. LM's own step, projected onto the
+  // unit cube, is what is tried instead.
+  solver.max_num_line_search_step_size_iterations = 0;
   solver.logging_type = ceres::SILENT;
   solver.minimizer_progress_to_stdout = false;
   solver.num_threads = 1;  // the objective parallelises its batches itself
