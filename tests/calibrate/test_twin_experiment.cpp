@@ -2,6 +2,8 @@
 // within 5 % from a start 30 % away, by Ceres and by BOBYQA (and with seed noise).
 #include <gtest/gtest.h>
 
+#include <mutex>
+
 #include "demcal/cal/calibration.hpp"
 #include "fake_setup.hpp"
 
@@ -61,4 +63,52 @@ TEST(TwinExperiment, CeresRecoversTheTruthWithSeedNoise) {
 
 TEST(TwinExperiment, GlobalStageThenBobyqa) {
   expect_recovered(calibrate("bobyqa", "crs2", 0.0, 300), 0.05, "crs2+bobyqa");
+}
+
+// Reference: the trust-region method's own accounting. A trial step needs the objective at
+// one point; only an accepted step needs the Jacobian there (its 2n perturbed points, the
+// centre being cached). So after the Jacobian at the start, every batch the model sees holds 1
+// or 2n new points. Ceres' projected line search on bounded problems (disabled in the Ceres
+// stage) asked for the gradient at each trial step: a batch of 2n + 1 every time.
+TEST(TwinExperiment, CeresTrialStepsCostOneEvaluationEach) {
+  CalibrationConfig c;
+  c.name = "twin";
+  c.model = "fake";
+  c.space = test::twin_space(1.3);
+  c.optimizer.method = "ceres";
+  c.optimizer.global_stage = "none";
+  c.max_evaluations = 200;
+  c.seeds = {3};
+  ObjectiveOptions o;
+  o.max_evaluations = 200;
+  o.seed = 3;
+  auto fake = std::make_shared<FakeModel>(FakeModelOptions{.noise = 0.002, .failure = {}});
+  const BatchModel inner = as_batch_model(fake);
+  std::mutex m;
+  std::vector<std::size_t> sizes;
+  const BatchModel recording = [&](const std::vector<ModelInput>& in) {
+    {
+      std::lock_guard<std::mutex> lock(m);
+      sizes.push_back(in.size());
+    }
+    return inner(in);
+  };
+  Objective obj(c.space, test::twin_target(), {}, recording, o);
+  const CalibrationResult r = run_calibration(obj, c);
+  ASSERT_TRUE(r.ok);
+  const std::size_t n = c.space.size();
+  std::size_t full = 0, single = 0, jacobians = 0;
+  std::string all;
+  for (std::size_t s : sizes) {
+    all += std::to_string(s) + " ";
+    full += s == 2 * n + 1;
+    single += s == 1;
+    jacobians += s == 2 * n;
+    EXPECT_TRUE(s == 1 || s == 2 * n || s == 2 * n + 1) << "batch of " << s;
+  }
+  EXPECT_LE(full, 1u) << "batches: " << all;  // the Jacobian at the start only
+  EXPECT_GE(single, jacobians) << "batches: " << all;  // each accepted step was tried alone first
+  EXPECT_GT(jacobians, 0u) << "batches: " << all;
+  std::printf("ceres on the twin: %zu trial points, %zu Jacobians after the start's\n", single,
+              jacobians);
 }
