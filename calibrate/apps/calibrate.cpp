@@ -202,9 +202,23 @@ int run(int argc, char** argv, ens::Executor& executor) {
   header.n_tests = target.tests.size();
   header.version_line = io::version_line("calibrate");
   header.input_yaml = config.source_yaml + "\n---\n" + target.source_yaml;
+  if (config.model == "dem") header.input_yaml += "\n---\n" + io::read_text_file(config.scene_file);
   header.command_line = command_line;
   const std::string log_path = out + "/log.h5";
   auto log = std::make_shared<cal::EvaluationLog>(log_path, header);
+  if (fs::exists(log_path)) {
+    // A log from another build or other inputs holds evaluations that need not hold now: it
+    // is kept under a new name, and the run starts afresh.
+    const std::string why = cal::log_resume_mismatch(log_path, header);
+    if (!why.empty()) {
+      std::string aside;
+      for (int k = 1; aside.empty() || fs::exists(aside); ++k)
+        aside = out + "/log.old-" + std::to_string(k) + ".h5";
+      fs::rename(log_path, aside);
+      std::cout << "not resuming from " << log_path << ": it was " << why << "; moved it to "
+                << aside << " and starting afresh" << std::endl;
+    }
+  }
   if (fs::exists(log_path)) {
     const auto previous = cal::read_evaluation_log(log_path, header);
     log->append(previous);

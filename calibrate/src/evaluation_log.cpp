@@ -137,6 +137,19 @@ void EvaluationLog::write() const {
   w.commit();
 }
 
+std::string log_resume_mismatch(const std::string& path, const LogHeader& expected) {
+  io::H5Reader r(path);
+  const std::string version =
+      r.has_attr("", "version_line") ? r.read_attr_string("", "version_line") : "";
+  if (version != expected.version_line)
+    return "written by " + (version.empty() ? std::string("an unnamed build") : version) +
+           ", not by this build (" + expected.version_line + ")";
+  const std::string input = r.exists("input_yaml") ? r.read_string("", "input_yaml") : "";
+  if (input != expected.input_yaml)
+    return "written from another calibration config, target or scene";
+  return "";
+}
+
 std::vector<Evaluation> read_evaluation_log(const std::string& path, const LogHeader& expected) {
   io::H5Reader r(path);
   const std::string paths = r.read_attr_string("", "parameter_paths");

@@ -26,6 +26,13 @@ add_test(NAME calibration_kill_resume
                  ${CMAKE_CURRENT_BINARY_DIR}/kill_resume 20261213 8)
 set_tests_properties(calibration_kill_resume PROPERTIES LABELS unit TIMEOUT 120)
 
+# calibration_stale_log: a log.h5 is resumed only by the build and inputs that wrote it; any
+# other is moved to log.old-K.h5 and the run starts afresh (tests/calibrate/cli/stale_log.sh).
+add_test(NAME calibration_stale_log
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/stale_log.sh $<TARGET_FILE:calibrate>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/cli/kill_resume.yaml ${CMAKE_CURRENT_BINARY_DIR}/stale_log)
+set_tests_properties(calibration_stale_log PROPERTIES LABELS unit TIMEOUT 120)
+
 # The CI calibration check on the DEM (DESIGN.md §8, issue 6): ci fidelity, from 3 deg and
 # 30 kPa away, must end within 1.0 deg and 0.02 MPa of the group-B envelope.
 # It starts from an empty run directory each time: a leftover log would be resumed and the

@@ -28,6 +28,12 @@ struct LogHeader {
   std::string command_line;
 };
 
+// Why the log at `path` may not be resumed by a run with `expected`'s header, or "" when it
+// may: a log written by another build (version line) or from other inputs (the calibration
+// config, the target and the scene, as header.input_yaml holds them). Its evaluations need
+// not hold for this build or these inputs, so the caller sets the log aside instead.
+std::string log_resume_mismatch(const std::string& path, const LogHeader& expected);
+
 class EvaluationLog {
  public:
   EvaluationLog(std::string path, LogHeader header);
