@@ -107,6 +107,10 @@ void write_triaxial_results(const std::string& dir, const Scene& scene,
   write_provenance(h5, "/provenance", p);
   h5.write_attr("/", "scene", scene.name);
   h5.write_attr("/", "fidelity", scene.specimen.fidelity.name);
+  // What the level installed, where it differs from the scene's text (input_yaml): the walls'
+  // friction after the level's wall_friction_scale, the bond gap after its bond_gap_scale.
+  h5.write_attr("/", "wall_friction_installed", installed_wall_law(scene).friction);
+  h5.write_attr("/", "bond_gap_installed", installed_bond_gap(scene));
   for (const TriaxialResult& r : results) {
     const std::string g = test_group(r.summary.sigma_3);
     h5.create_group(g);

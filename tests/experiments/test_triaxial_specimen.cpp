@@ -3,11 +3,13 @@
 // (porosity, containment, pairs within the bond gap), and the paper's 194,232 balls at full
 // scale (Weng et al. 2013, DESIGN.md §5).
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <random>
 #include <tuple>
 #include <numbers>
@@ -15,6 +17,7 @@
 #include "demcal/dem/neighbor_search.hpp"
 #include "demcal/dem/world.hpp"
 #include "demcal/exp/specimen_file.hpp"
+#include "demcal/exp/triaxial_output.hpp"
 #include "demcal/io/hdf5_file.hpp"
 #include "test_triaxial_helpers.hpp"
 
@@ -142,6 +145,15 @@ TEST(TriaxialSpecimen, LevelWallFrictionScaleMultipliesTheWallsFriction) {
   EXPECT_NE(a.series.sigma_1, c.series.sigma_1);
   std::printf("wall friction x0.5: sigma_1 at the end %.6g Pa, at the scene's friction %.6g Pa\n",
               a.series.sigma_1.back(), c.series.sigma_1.back());
+  // results.h5 names the friction the walls had, beside the scene's text.
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("demcal_wall_law_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  write_triaxial_results(dir.string(), scaled, {a}, io::Provenance{});
+  const io::H5Reader h5((dir / "results.h5").string());
+  EXPECT_EQ(h5.read_attr_double("/", "wall_friction_installed"), direct.materials.ball_facet.friction);
+  EXPECT_EQ(h5.read_attr_double("/", "bond_gap_installed"), scaled.materials.bond_gap);
+  fs::remove_all(dir);
 }
 
 // Reference: PFC porosity 1 - sum(4/3 pi r^3) / (pi R^2 H) recomputed from the positions and
