@@ -27,6 +27,7 @@
 #include "demcal/io/atomic_file.hpp"
 #include "demcal/io/diagnostics.hpp"
 #include "demcal/io/exit_code.hpp"
+#include "demcal/io/io_error.hpp"
 #include "demcal/io/provenance.hpp"
 #include "demcal/io/report_runner.hpp"
 
@@ -202,7 +203,7 @@ int run(int argc, char** argv, ens::Executor& executor) {
   header.n_tests = target.tests.size();
   header.version_line = io::version_line("calibrate");
   header.input_yaml = config.source_yaml + "\n---\n" + target.source_yaml;
-  if (config.model == "dem") header.input_yaml += "\n---\n" + io::read_text_file(config.scene_file);
+  if (config.model == "dem") header.scene_yaml = io::read_text_file(config.scene_file);
   header.command_line = command_line;
   const std::string log_path = out + "/log.h5";
   auto log = std::make_shared<cal::EvaluationLog>(log_path, header);
@@ -214,7 +215,11 @@ int run(int argc, char** argv, ens::Executor& executor) {
       std::string aside;
       for (int k = 1; aside.empty() || fs::exists(aside); ++k)
         aside = out + "/log.old-" + std::to_string(k) + ".h5";
-      fs::rename(log_path, aside);
+      std::error_code ec;
+      fs::rename(log_path, aside, ec);
+      if (ec)
+        throw io::IoError("cannot move the earlier log " + log_path + " aside to " + aside + ": " +
+                          ec.message());
       std::cout << "not resuming from " << log_path << ": it was " << why << "; moved it to "
                 << aside << " and starting afresh" << std::endl;
     }

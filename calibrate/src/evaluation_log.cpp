@@ -2,8 +2,8 @@
 #include "demcal/cal/evaluation_log.hpp"
 
 #include <algorithm>
-
 #include <cstring>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -118,6 +118,7 @@ void EvaluationLog::write() const {
   w.write_attr("", "parameter_paths", join(header_.parameter_paths, ';'));
   w.write_string("", "residual_names", join(header_.residual_names, '\n'));
   w.write_string("", "input_yaml", header_.input_yaml);
+  w.write_string("", "scene_yaml", header_.scene_yaml);
   w.write_attr("", "command_line", header_.command_line);
   w.write_table("", "evaluations", names, cols);
   std::string fid, fail, stage;
@@ -144,9 +145,13 @@ std::string log_resume_mismatch(const std::string& path, const LogHeader& expect
   if (version != expected.version_line)
     return "written by " + (version.empty() ? std::string("an unnamed build") : version) +
            ", not by this build (" + expected.version_line + ")";
-  const std::string input = r.exists("input_yaml") ? r.read_string("", "input_yaml") : "";
-  if (input != expected.input_yaml)
-    return "written from another calibration config, target or scene";
+  const auto dataset = [&](const char* name) {
+    return r.exists(name) ? std::optional<std::string>(r.read_string("", name)) : std::nullopt;
+  };
+  if (dataset("input_yaml") != expected.input_yaml)
+    return "written from another calibration config or target";
+  if (dataset("scene_yaml") != expected.scene_yaml)
+    return "written from another scene (or by a build that did not record it)";
   return "";
 }
 

@@ -31,7 +31,7 @@ set_tests_properties(calibration_kill_resume PROPERTIES LABELS unit TIMEOUT 120)
 add_test(NAME calibration_stale_log
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/stale_log.sh $<TARGET_FILE:calibrate>
                  ${CMAKE_CURRENT_SOURCE_DIR}/cli/kill_resume.yaml ${CMAKE_CURRENT_BINARY_DIR}/stale_log)
-set_tests_properties(calibration_stale_log PROPERTIES LABELS unit TIMEOUT 120)
+set_tests_properties(calibration_stale_log PROPERTIES LABELS unit TIMEOUT 120 SKIP_RETURN_CODE 77)
 
 # The CI calibration check on the DEM (DESIGN.md §8, issue 6): ci fidelity, from 3 deg and
 # 30 kPa away, must end within 1.0 deg and 0.02 MPa of the group-B envelope.

@@ -278,6 +278,7 @@ TEST(Objective, KillAndRestartResumesWithoutRepeatingEvaluations) {
                   5,
                   "",
                   "",
+                  "",
                   ""});
     std::set<std::string> keys;
     for (const auto& e : ev)

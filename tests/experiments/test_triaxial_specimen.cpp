@@ -149,10 +149,13 @@ TEST(TriaxialSpecimen, LevelWallFrictionScaleMultipliesTheWallsFriction) {
   namespace fs = std::filesystem;
   const fs::path dir = fs::temp_directory_path() / ("demcal_wall_law_" + std::to_string(::getpid()));
   fs::remove_all(dir);
-  write_triaxial_results(dir.string(), scaled, {a}, io::Provenance{});
+  // (The gap scale is set on the written scene only: ci's is 1, so the record is checked at 2.)
+  Scene recorded = scaled;
+  recorded.specimen.fidelity.bond_gap_scale = 2.0;
+  write_triaxial_results(dir.string(), recorded, {a}, io::Provenance{});
   const io::H5Reader h5((dir / "results.h5").string());
   EXPECT_EQ(h5.read_attr_double("/", "wall_friction_installed"), direct.materials.ball_facet.friction);
-  EXPECT_EQ(h5.read_attr_double("/", "bond_gap_installed"), scaled.materials.bond_gap);
+  EXPECT_EQ(h5.read_attr_double("/", "bond_gap_installed"), 2.0 * scaled.materials.bond_gap);
   fs::remove_all(dir);
 }
 

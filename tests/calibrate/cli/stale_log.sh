@@ -22,13 +22,18 @@ grep -q "^resuming from $out/log.h5: [1-9][0-9]* finished evaluations reused" "$
 
 sed -i 's/^penalty: .*/penalty: 999/' "$work/a.yaml"
 run edited
-grep -q "not resuming from $out/log.h5: it was written from another calibration config" \
+grep -q "not resuming from $out/log.h5: it was written from another calibration config or target" \
   "$work/edited.txt" || fail "a log from other inputs was not set aside" edited
 grep -q "^resuming from $out/log.h5:" "$work/edited.txt" && fail "a log from other inputs was resumed" edited
 [ -f "$out/log.old-1.h5" ] && [ -f "$out/log.h5" ] || fail "log.old-1.h5 or the new log.h5 missing" edited
 
 # The log names another build (its version_line attribute rewritten with h5py, which the
-# reports use too; scripts/setup_deps.sh installs it).
+# reports use too; scripts/setup_deps.sh installs it). Without h5py this part is skipped, and
+# the test reports itself skipped (exit 77) after the parts above passed.
+if ! /usr/bin/python3 -c "import h5py" 2> /dev/null; then
+  echo "skipped: no h5py for /usr/bin/python3 (the other-build part); the rest passed"
+  exit 77
+fi
 /usr/bin/python3 -c "
 import h5py, sys
 with h5py.File(sys.argv[1], 'r+') as f:

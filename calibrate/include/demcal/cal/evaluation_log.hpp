@@ -24,13 +24,14 @@ struct LogHeader {
   std::vector<std::string> residual_names;
   std::size_t n_tests = 0;
   std::string version_line;
-  std::string input_yaml;
+  std::string input_yaml;  // the calibration config, "\n---\n", the target
+  std::string scene_yaml;  // the scene file's text (DEM model; empty for the fake model)
   std::string command_line;
 };
 
 // Why the log at `path` may not be resumed by a run with `expected`'s header, or "" when it
 // may: a log written by another build (version line) or from other inputs (the calibration
-// config, the target and the scene, as header.input_yaml holds them). Its evaluations need
+// config and the target, header.input_yaml; the scene, header.scene_yaml). Its evaluations need
 // not hold for this build or these inputs, so the caller sets the log aside instead.
 std::string log_resume_mismatch(const std::string& path, const LogHeader& expected);
 
