@@ -19,7 +19,7 @@ parameters:
   - {path: materials.ball_ball.bond.effective_modulus, name: bond_E_star, lower: 0.05 MPa,
      upper: 5 MPa, start: 0.35 MPa, scale: log}
 # The envelope (q_f at five pressures) and the strain at failure. G is not fitted at ci or
-# calib fidelity: their loop G is about 40 and 30 % below standard's for the same parameters
+# calib fidelity: their loop G is about 40 and 33 % below standard's for the same parameters
 # (fidelity studies, sessions 19 and 21), so a fit would raise E* to make up for the small specimen. (Before session 19
 # the loops measured the speed reversal's transient, tenfold too stiff and scattered by tens of
 # percent between seeds.) It is reported beside its target, not fitted. Measured
