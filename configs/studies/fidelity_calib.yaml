@@ -1,3 +1,5 @@
+# Its committed page ran before session 24, when calib did not scale the walls' friction;
+# rerun now, calib's rows run with the walls at 0.8 of the friction (reports/fidelity/levels/wall_friction/).
 # The `calib` level (session 21) against the standard reference, on seeds it was not chosen
 # on. The level was chosen from reports/fidelity/levels/ (seeds 1-48, group B); here it runs
 # seeds 49-96 of group B beside the ci default, the reference being the 6-seed standard runs

@@ -1,3 +1,5 @@
+# Its committed page ran before session 24, when calib did not scale the walls' friction;
+# rerun now, calib's rows run with the walls at 0.8 of the friction (reports/fidelity/levels/wall_friction/).
 # The `calib` level at the point the main job fits (session 21: `calibrate --target
 # weng2013_groupB` at calib gave mu 0.650 and bond modulus 317 kPa, with the dense generation
 # mu_gen 0.01 that its calibration config fixes). Its own standard reference (4 seeds), calib

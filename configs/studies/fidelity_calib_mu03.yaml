@@ -1,3 +1,5 @@
+# Its committed page ran before session 24, when calib did not scale the walls' friction;
+# rerun now, calib's rows run with the walls at 0.8 of the friction (reports/fidelity/levels/wall_friction/).
 # The `calib` level at a second point of the parameter space, which it was not fitted at:
 # group B with the ball friction 0.3 instead of 0.5 and the bond modulus 1 MPa instead of
 # 0.35 (the two parameters the group-B calibration moves). Its own standard reference (4

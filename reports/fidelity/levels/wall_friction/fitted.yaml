@@ -1,6 +1,8 @@
 # Session 24: calib with the walls' friction (platens and cylinder, materials.ball_facet,
 # 0.3 in the scene) scaled by 0.5 and 0.75, on the seeds that chose calib (1-48), against the
 # reference runs of an earlier study (--reference-csv). See README.md here.
+# They ran with git 34e5e15, where calib did not scale the walls; at later commits calib
+# multiplies these values by its 0.8 (0.12 and 0.18 installed).
 name: wall_friction_fitted
 scene: ../../../../configs/scenes/weng2013_groupB.yaml
 confining_pressures: [0.2 MPa, 0.8 MPa, 1.6 MPa]
