@@ -1,6 +1,9 @@
 # Run at every build (target demcal_git_revision): writes the git revision the sources are at
 # into OUT, and only when it changed, so an unchanged tree rebuilds nothing. "+dirty" marks a
-# tree with uncommitted changes to tracked files; "unknown" a tree without git.
+# tree with uncommitted changes to tracked files. When some of them are to the build's own
+# sources (C++, CMake), "+dirty.<8 hex>" adds a hash of that diff, so two different uncommitted
+# builds at one commit do not share a version line (calibrate resumes a log only from its own);
+# plain "+dirty" then says the code is the commit's. "unknown": a tree without git.
 execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${SRC}
                 OUTPUT_VARIABLE rev OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
 if(NOT rev)
@@ -10,6 +13,14 @@ else()
                   OUTPUT_VARIABLE changes OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
   if(changes)
     string(APPEND rev "+dirty")
+    execute_process(COMMAND git diff HEAD -- "*.cpp" "*.hpp" "*.h" "*.cmake" "*CMakeLists.txt"
+                            "CMakePresets.json"
+                    WORKING_DIRECTORY ${SRC} OUTPUT_VARIABLE code_diff ERROR_QUIET)
+    if(code_diff)
+      string(SHA1 code_hash "${code_diff}")
+      string(SUBSTRING "${code_hash}" 0 8 code_hash)
+      string(APPEND rev ".${code_hash}")
+    endif()
   endif()
 endif()
 set(text "// Generated at build time by io/git_revision.cmake.

@@ -12,8 +12,7 @@ using namespace demcal::cal;
 
 namespace {
 
-CalibrationResult calibrate(const std::string& method, const std::string& global, double noise,
-                            long budget) {
+CalibrationConfig twin_config(const std::string& method, const std::string& global, long budget) {
   CalibrationConfig c;
   c.name = "twin";
   c.model = "fake";
@@ -23,13 +22,25 @@ CalibrationResult calibrate(const std::string& method, const std::string& global
   c.optimizer.global_evaluations = 40;
   c.max_evaluations = budget;
   c.seeds = {3};
+  return c;
+}
+
+ObjectiveOptions twin_options(long budget) {
   ObjectiveOptions o;
   o.max_evaluations = budget;
   o.seed = 3;
-  Objective obj(
-      c.space, test::twin_target(), {},
-      as_batch_model(std::make_shared<FakeModel>(FakeModelOptions{.noise = noise, .failure = {}})),
-      o);
+  return o;
+}
+
+BatchModel fake_model(double noise) {
+  return as_batch_model(
+      std::make_shared<FakeModel>(FakeModelOptions{.noise = noise, .failure = {}}));
+}
+
+CalibrationResult calibrate(const std::string& method, const std::string& global, double noise,
+                            long budget) {
+  const CalibrationConfig c = twin_config(method, global, budget);
+  Objective obj(c.space, test::twin_target(), {}, fake_model(noise), twin_options(budget));
   return run_calibration(obj, c);
 }
 
@@ -71,19 +82,8 @@ TEST(TwinExperiment, GlobalStageThenBobyqa) {
 // or 2n new points. Ceres' projected line search on bounded problems (disabled in the Ceres
 // stage) asked for the gradient at each trial step: a batch of 2n + 1 every time.
 TEST(TwinExperiment, CeresTrialStepsCostOneEvaluationEach) {
-  CalibrationConfig c;
-  c.name = "twin";
-  c.model = "fake";
-  c.space = test::twin_space(1.3);
-  c.optimizer.method = "ceres";
-  c.optimizer.global_stage = "none";
-  c.max_evaluations = 200;
-  c.seeds = {3};
-  ObjectiveOptions o;
-  o.max_evaluations = 200;
-  o.seed = 3;
-  auto fake = std::make_shared<FakeModel>(FakeModelOptions{.noise = 0.002, .failure = {}});
-  const BatchModel inner = as_batch_model(fake);
+  const CalibrationConfig c = twin_config("ceres", "none", 200);
+  const BatchModel inner = fake_model(0.002);
   std::mutex m;
   std::vector<std::size_t> sizes;
   const BatchModel recording = [&](const std::vector<ModelInput>& in) {
@@ -93,7 +93,7 @@ TEST(TwinExperiment, CeresTrialStepsCostOneEvaluationEach) {
     }
     return inner(in);
   };
-  Objective obj(c.space, test::twin_target(), {}, recording, o);
+  Objective obj(c.space, test::twin_target(), {}, recording, twin_options(200));
   const CalibrationResult r = run_calibration(obj, c);
   ASSERT_TRUE(r.ok);
   const std::size_t n = c.space.size();
