@@ -1,6 +1,7 @@
 // Objective: cache identity, batching, failed runs penalised and logged, log round trip and
 // resume without repeated evaluations, bounds never left.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <set>
@@ -284,4 +285,41 @@ TEST(Objective, KillAndRestartResumesWithoutRepeatingEvaluations) {
     for (const auto& e : ev)
       EXPECT_TRUE(keys.insert(evaluation_key(e.x, e.fidelity, e.seed)).second);
   }
+}
+
+// Reference: the header the log was written with. A log may be resumed only under the same
+// version line, calibration config + target (input_yaml) and scene text (scene_yaml); each
+// difference is named, the version first.
+TEST(EvaluationLog, ResumeMismatchNamesWhatDiffers) {
+  const std::string dir = (std::filesystem::temp_directory_path() /
+                           ("demcal_resume_mismatch_" + std::to_string(::getpid())))
+                              .string();
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const std::string path = dir + "/log.h5";
+  LogHeader h;
+  h.target = "t";
+  h.parameter_paths = {"materials.ball_ball.friction"};
+  h.n_tests = 0;
+  h.version_line = "demcal calibrate 0.1.0 (git 0123456789ab, Release)";
+  h.input_yaml = "name: c\n---\nname: t";
+  h.scene_yaml = "name: scene A";
+  Evaluation e;
+  e.x = {0.5};
+  e.fidelity = "ci";
+  e.ok = true;
+  EvaluationLog(path, h).append({e});
+
+  EXPECT_EQ(log_resume_mismatch(path, h), "");
+  LogHeader other = h;
+  other.scene_yaml = "name: scene B";
+  EXPECT_NE(log_resume_mismatch(path, other).find("another scene"), std::string::npos);
+  other = h;
+  other.input_yaml = "name: c\n---\nname: t2";
+  EXPECT_NE(log_resume_mismatch(path, other).find("another calibration config or target"),
+            std::string::npos);
+  other.version_line = "demcal calibrate 0.1.0 (git ba9876543210, Release)";
+  const std::string why = log_resume_mismatch(path, other);
+  EXPECT_NE(why.find("written by " + h.version_line), std::string::npos) << why;
+  std::filesystem::remove_all(dir);
 }
