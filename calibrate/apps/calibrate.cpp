@@ -207,24 +207,22 @@ int run(int argc, char** argv, ens::Executor& executor) {
   header.command_line = command_line;
   const std::string log_path = out + "/log.h5";
   auto log = std::make_shared<cal::EvaluationLog>(log_path, header);
-  if (fs::exists(log_path)) {
-    // A log from another build or other inputs holds evaluations that need not hold now: it
-    // is kept under a new name, and the run starts afresh.
-    const std::string why = cal::log_resume_mismatch(log_path, header);
-    if (!why.empty()) {
-      std::string aside;
-      for (int k = 1; aside.empty() || fs::exists(aside); ++k)
-        aside = out + "/log.old-" + std::to_string(k) + ".h5";
-      std::error_code ec;
-      fs::rename(log_path, aside, ec);
-      if (ec)
-        throw io::IoError("cannot move the earlier log " + log_path + " aside to " + aside + ": " +
-                          ec.message());
-      std::cout << "not resuming from " << log_path << ": it was " << why << "; moved it to "
-                << aside << " and starting afresh" << std::endl;
-    }
-  }
-  if (fs::exists(log_path)) {
+  // A log from another build or other inputs holds evaluations that need not hold now: it is
+  // kept under a new name, and the run starts afresh. Otherwise the run resumes from it.
+  const std::string why =
+      fs::exists(log_path) ? cal::log_resume_mismatch(log_path, header) : std::string();
+  if (!why.empty()) {
+    std::string aside;
+    for (int k = 1; aside.empty() || fs::exists(aside); ++k)
+      aside = out + "/log.old-" + std::to_string(k) + ".h5";
+    std::error_code ec;
+    fs::rename(log_path, aside, ec);
+    if (ec)
+      throw io::IoError("cannot move the earlier log " + log_path + " aside to " + aside + ": " +
+                        ec.message());
+    std::cout << "not resuming from " << log_path << ": it was " << why << "; moved it to "
+              << aside << " and starting afresh" << std::endl;
+  } else if (fs::exists(log_path)) {
     const auto previous = cal::read_evaluation_log(log_path, header);
     log->append(previous);
     objective.prefill(previous);
