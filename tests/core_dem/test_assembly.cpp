@@ -213,6 +213,44 @@ TEST(Assembly, BitwiseIdenticalAtOneAndTwoThreads) {
 }
 
 
+// Without the walls' frame (affine_rebuild off) the wall lists are refreshed between
+// rebuilds, when a wall has drifted far enough; on several threads that happens inside the
+// region that runs many steps, each range listing its own bodies before its body pass.
+// Reference: the one-thread run, one step() call of 6,000 steps with the top wall driven
+// fast: the lists fall due 25 times before it reaches the balls (about step 4,500), most of
+// them inside a region. With the in-region refresh left out, the 2-thread runs miss the
+// wall's first contacts and fail (checked).
+TEST(Assembly, BitwiseIdenticalWithoutTheWallsFrame) {
+  auto run = [](int threads, int team_cap) {
+    World w;
+    w.settings.threads = threads;
+    w.settings.team_cap = team_cap;
+    w.settings.affine_rebuild = false;
+    w.ball_law.effective_modulus = 1e8;
+    w.ball_law.friction = 0.5;
+    testing::add_box(w, 0.1, w.ball_law);
+    testing::random_packing(w, 1200, 0.002, 0.006, 0.1, 9);
+    // The top wall starts 2 cm clear of the balls and closes on them at 1 m/s: while the
+    // balls are still, its drift alone brings the wall lists due, many times.
+    w.planes[5].point.z += 0.02;
+    w.planes[5].speed = 1.0;
+    w.step(6000);
+    return w;
+  };
+  const World a = run(1, 0);
+  const std::size_t n = a.bodies.size();
+  for (const auto& [threads, cap] : std::vector<std::pair<int, int>>{{2, 0}, {3, 2}}) {
+    SCOPED_TRACE(::testing::Message() << threads << " threads, team cap " << cap);
+    const World b = run(threads, cap);
+    ASSERT_EQ(n, b.bodies.size());
+    EXPECT_EQ(std::memcmp(a.bodies.pos.data(), b.bodies.pos.data(), sizeof(Vec3) * n), 0);
+    EXPECT_EQ(std::memcmp(a.bodies.vel.data(), b.bodies.vel.data(), sizeof(Vec3) * n), 0);
+    EXPECT_EQ(a.rebuilds(), b.rebuilds());
+    for (std::size_t k = 0; k < a.planes.size(); ++k)
+      EXPECT_EQ(a.planes[k].normal_force, b.planes[k].normal_force) << "plane " << k;
+  }
+}
+
 // The contact pass is a vectorised kernel; WorldSettings::reference_kernel runs the scalar
 // per-slot slot_force instead, which the contact-law and parallel-bond tests check against
 // their analytic answers. Both evaluate the same formulas in the same order, so the runs must

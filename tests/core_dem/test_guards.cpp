@@ -7,6 +7,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
+#include <limits>
+#include <cstring>
 #include <numbers>
 #include <string>
 
@@ -139,6 +142,116 @@ TEST(Guards, ServoThatDoesNotConvergeNamesTheWallAndTarget) {
   expect_contains(m, "servo of plane 0 did not converge at step 501 (stage servo test)");
   expect_contains(m, "from the target 100000 Pa for 500 steps");
   expect_contains(m, "raise the servo gain or its speed cap (now 0.5 and 1e-06 m/s)");
+}
+
+// GuardMonitor::quiet_steps, against the oracle the scene above gives: its servo is off its
+// target at every step (the cap keeps the wall from reaching the ball), so after_step for step
+// s + j stops the run at s + j = 501, and with check_every 100 the checks come at every
+// hundredth step; the calls before both cannot stop it. World::step runs that many steps'
+// guards inside its multi-thread region, so a count one too high would let a guard stop the
+// run from inside it.
+TEST(Guards, QuietStepsCountTheCallsThatCannotStopTheRun) {
+  World w;
+  w.settings.fixed_dt = 1e-5;
+  w.planes.push_back(floor_plane(1e5));
+  w.planes[0].area = 1e-2;
+  Servo& s = w.planes[0].servo;
+  s.enabled = true;
+  s.target_stress = 1e5;
+  s.max_speed = 1e-6;
+  s.max_steps_off = 500;
+  w.bodies.add_sphere({0, 0, 0.055}, 0.005, 2150.0);
+  for (long step = 0; step < 500; ++step) {
+    ASSERT_EQ(w.step_count(), step);
+    const long oracle = std::min(500 - step, 99 - step % 100);
+    ASSERT_EQ(w.guards().quiet_steps(w), oracle) << "at step " << step;
+    w.step(1);
+  }
+  EXPECT_EQ(w.guards().quiet_steps(w), 0);
+  EXPECT_THROW(w.step(1), DemError);
+  // Without the servo only the checks count; with them off too, nothing stops a step.
+  World v;
+  v.settings.fixed_dt = 1e-5;
+  v.planes.push_back(floor_plane(1e5));
+  v.bodies.add_sphere({0, 0, 0.055}, 0.005, 2150.0);
+  v.step(7);
+  EXPECT_EQ(v.guards().quiet_steps(v), 92);
+  v.settings.guards.check_every = 0;
+  EXPECT_EQ(v.guards().quiet_steps(v), std::numeric_limits<long>::max());
+}
+
+// Each guard on two threads, against the same scene on one (the reference): several steps
+// run in one parallel region there, the guards of all but its last inside it, so a guard must
+// still stop the run at the same step, with the same message, and leave the same state.
+TEST(Guards, StopTheRunAtTheSameStepOnTwoThreads) {
+  struct Scene {
+    const char* name;
+    World (*make)();
+    long steps;
+  };
+  const std::vector<Scene> scenes{
+      {"servo",
+       [] {
+         World w;
+         w.settings.fixed_dt = 1e-5;
+         w.planes.push_back(floor_plane(1e5));
+         w.planes[0].area = 1e-2;
+         Servo& s = w.planes[0].servo;
+         s.enabled = true;
+         s.target_stress = 1e5;
+         s.max_speed = 1e-6;
+         s.max_steps_off = 450;  // stops at step 451, between two check steps
+         w.bodies.add_sphere({0, 0, 0.055}, 0.005, 2150.0);
+         // A contact whose shear grows at every contact pass: one ball held, one driven
+         // past it (the strain energy compared below reads that shear).
+         w.ball_law.effective_modulus = 1e8;
+         w.ball_law.friction = 0.5;
+         w.bodies.add_sphere({0.05, 0, 0.05}, 0.005, 2150.0);
+         w.bodies.add_sphere({0.05, 0, 0.0599}, 0.005, 2150.0);
+         w.bodies.flags[1] |= kFixTranslation;
+         w.bodies.flags[2] |= kFixTranslation;
+         w.bodies.vel[2] = {1e-3, 0, 0};
+         return w;
+       },
+       2000},
+      {"energy",
+       [] {
+         World w = bonded_pair(1.01);
+         w.settings.guards.check_every = 10;
+         return w;
+       },
+       5000},
+      {"wall overlap",
+       [] {
+         World w;
+         w.settings.fixed_dt = 1e-5;
+         w.planes.push_back(floor_plane(1e3));
+         w.bodies.add_sphere({0, 0, 0.01}, 0.005, 2150.0);
+         w.bodies.add_sphere({0.02, 0, 0.03}, 0.005, 2150.0);
+         w.bodies.vel[0] = {0, 0, -30.0};
+         return w;
+       },
+       1000},
+  };
+  for (const Scene& sc : scenes) {
+    SCOPED_TRACE(sc.name);
+    World a = sc.make();
+    a.settings.threads = 1;
+    const DemError ea = run_until_error(a, sc.steps);
+    World b = sc.make();
+    b.settings.threads = 2;
+    const DemError eb = run_until_error(b, sc.steps);
+    EXPECT_EQ(ea.kind(), eb.kind());
+    EXPECT_EQ(std::string(ea.what()), std::string(eb.what()));
+    EXPECT_EQ(a.step_count(), b.step_count());
+    const std::size_t n = a.bodies.size();
+    ASSERT_EQ(n, b.bodies.size());
+    EXPECT_EQ(std::memcmp(a.bodies.pos.data(), b.bodies.pos.data(), sizeof(Vec3) * n), 0);
+    EXPECT_EQ(std::memcmp(a.bodies.vel.data(), b.bodies.vel.data(), sizeof(Vec3) * n), 0);
+    // The strain energy is read from the contacts' forces: a pass of the step after the one
+    // that stopped would have changed them.
+    EXPECT_EQ(a.energies().strain, b.energies().strain);
+  }
 }
 
 // The same wall with a cap of 1 m/s reaches the ball and the target well within the limit.
