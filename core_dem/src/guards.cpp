@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <sstream>
 #include <string>
 
@@ -58,25 +57,6 @@ void GuardMonitor::after_step(const World& w) {
   if (g.escape) check_escape(w);
   if (g.energy && !w.settings.density_scaling && !(w.settings.density_scaling_factor > 1.0))
     check_energy(w);
-}
-
-long GuardMonitor::quiet_steps(const World& w) const {
-  const long s = w.step_count();
-  const GuardSettings& g = w.settings.guards;
-  // after_step for step s + j checks when (s + j) % check_every == 0.
-  long q = g.check_every > 0 ? g.check_every - 1 - s % g.check_every
-                             : std::numeric_limits<long>::max();
-  const std::size_t nw = w.planes.size() + (w.cylinder ? 1 : 0);
-  const bool counted = servo_ok_step_.size() == nw;
-  for (std::size_t k = 0; k < nw; ++k) {
-    const Servo& sv = k < w.planes.size() ? w.planes[k].servo : w.cylinder->servo;
-    if (!sv.enabled || sv.max_steps_off <= 0) continue;
-    // check_servos counts a servo not yet counted (or just switched on) from step s.
-    const long ok = counted && servo_was_on_[k] ? servo_ok_step_[k] : s;
-    // Step s + j stops the run if s + j - ok > max_steps_off and it was off target all along.
-    q = std::min(q, ok + sv.max_steps_off - s);
-  }
-  return std::max(q, 0L);
 }
 
 void GuardMonitor::refresh_prescribed(const World& w) {

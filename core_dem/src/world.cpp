@@ -1,7 +1,7 @@
 // Time stepping of the World: rebuild when any body has moved half the skin, ball-ball forces
 // per slot (each computed once, by a vectorised kernel) added onto their two bodies in slot
 // order, a per-body pass that adds wall contacts, gravity and local damping and integrates
-// (central differences), then the walls. Several threads run the owned step (owned_run),
+// (central differences), then the walls. Several threads run the owned step (owned_step),
 // whose every sum keeps the one-thread order, so results do not depend on the thread count.
 #include "demcal/dem/world.hpp"
 
@@ -9,7 +9,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <exception>
 #include <limits>
 #include <numbers>
 #include <random>
@@ -100,10 +99,10 @@ void World::step(long n) {
 
 template <bool Bonds, bool Rotation, bool WithClumps>
 void World::step_impl(long n) {
-  for (long s = 0; s < n;) {
+  for (long s = 0; s < n; ++s) {
     if (stale_ || 2.0 * max_disp_ > list_margin_) {
       rebuild();
-    } else if (wall_lists_due()) {
+    } else if (!frame_used_ && max_disp_ + wall_list_disp_ + wall_drift_ > skin_) {
       // The ball-ball slots are still valid; only walls may have come close. A body left off
       // a wall's list had a gap of at least skin, and only it and the wall move to close it
       // (no factor 2, unlike two balls approaching each other). In the walls' frame the
@@ -118,24 +117,14 @@ void World::step_impl(long n) {
       owned_.valid = false;  // its copies of the crossing slots are not stepped here
       ball_ball_forces<Bonds>();
       integrate<Rotation, WithClumps>();
-      update_walls();
-      ++step_;
-      time_ += dt_;
-      guards_.after_step(*this);
-      ++s;
-      continue;
+    } else {
+      if (!owned_.valid || owned_.threads != nt) build_owned(nt);
+      owned_step<Bonds, Rotation, WithClumps>();
     }
-    if (!owned_.valid || owned_.threads != nt) build_owned(nt);
-    // Several steps in one region: up to the next rebalance, and only as many as the guards
-    // let run inside it (the last step's guards run here, where they may stop the run).
-    // Clump scenes move their clumps between two steps (integrate_clumps, a region of its
-    // own): a step a region.
-    long k = std::min<long>(n - s, Owned::kBalanceEvery - owned_.steps_timed);
-    k = std::min(k - 1, guards_.quiet_steps(*this)) + 1;
-    if (WithClumps) k = 1;
-    s += owned_run<Bonds, Rotation, WithClumps>(std::max(k, 1L));
+    update_walls();
+    ++step_;
+    time_ += dt_;
     guards_.after_step(*this);
-    if (owned_.steps_timed >= Owned::kBalanceEvery) rebalance_owned();
   }
 }
 
@@ -257,29 +246,21 @@ void World::current_frame() {
 }
 
 void World::update_wall_lists() {
-  wall_near_.assign(bodies.size(), 0);
-  mark_wall_lists();
-  // Each body on its own (full level, 197k balls: 2.1 ms serial at every rebuild).
-  const int nt = step_threads();
-  const std::ptrdiff_t nb = static_cast<std::ptrdiff_t>(bodies.size());
-#pragma omp parallel for num_threads(nt) schedule(static) if (nt > 1)
-  for (std::ptrdiff_t bi = 0; bi < nb; ++bi)
-    list_walls_of(static_cast<std::size_t>(bi), static_cast<std::size_t>(bi) + 1);
-}
-
-void World::mark_wall_lists() {
+  const std::size_t n = bodies.size();
   const std::size_t nw = static_cast<std::size_t>(n_walls());
+  wall_near_.assign(n, 0);
   wall_at_rebuild_.assign(nw, 0.0);
   for (std::size_t k = 0; k < planes.size(); ++k)
     wall_at_rebuild_[k] = dot(planes[k].point, planes[k].normal);
   if (cylinder) wall_at_rebuild_[nw - 1] = cylinder->radius;
   wall_drift_ = 0.0;
   wall_list_disp_ = max_disp_;  // bodies have moved at most this since the positions used
-}
-
-void World::list_walls_of(std::size_t b0, std::size_t b1) {
-  const std::size_t nw = static_cast<std::size_t>(n_walls());
-  for (std::size_t b = b0; b < b1; ++b) {
+  // Each body on its own (full level, 197k balls: 2.1 ms serial at every rebuild).
+  const int nt = step_threads();
+  const std::ptrdiff_t nb = static_cast<std::ptrdiff_t>(n);
+#pragma omp parallel for num_threads(nt) schedule(static) if (nt > 1)
+  for (std::ptrdiff_t bi = 0; bi < nb; ++bi) {
+    const std::size_t b = static_cast<std::size_t>(bi);
     const Vec3 x = bodies.pos[b];
     const double reach = bodies.radius[b] + skin_;
     std::uint8_t near = 0;
@@ -1350,11 +1331,10 @@ void World::sum_wall_blocks() {
   }
 }
 
-// The owned multi-thread steps: k steps (fewer if a rebuild falls due) in one parallel
-// region. Range t owns the bodies [body_begin[t], body_begin[t+1]) and the slots whose i it
-// owns (a contiguous range: slots are sorted by i, and i < j). A slot whose j belongs to a
-// later range "crosses". Each body sums its contact terms in slot order, as on one thread,
-// so the result is bitwise that of one thread. Per step:
+// The owned multi-thread step. Range t owns the bodies [body_begin[t], body_begin[t+1])
+// and the slots whose i it owns (a contiguous range: slots are sorted by i, and i < j). A
+// slot whose j belongs to a later range "crosses". Each body sums its contact terms in slot
+// order, as on one thread, so the result is bitwise that of one thread:
 //  1. each range's kernel pass adds the crossing slots that reach its bodies (their slots
 //     precede all of its own; only their j halves), from its own copy of them
 //     (Owned::cross), and then runs its own slots, adding straight onto its bodies; the
@@ -1362,57 +1342,28 @@ void World::sum_wall_blocks() {
 //     crossing slot is so computed twice, by its i's range (in C) and its j's (in the copy),
 //     from the same inputs, with the same bits: the copy, taken when the partition is made,
 //     is stepped like the slots it copies and stays equal to them.
-//  2. (a barrier; an overlap stops the run here, before anything moves) each range lists
-//     its bodies' walls if the lists fell due at the last step's end, then integrates its
-//     bodies, forming the wall partials of its reduction blocks as integrate() does; a
-//     block a cut splits is formed part by part in range order, each part after the one
-//     before it (Owned::wait_block / publish_block); then it writes its bodies' records
-//     into the halo entries that other ranges read (Owned::halo_out);
-//  3. (a barrier) the master thread ends the step as step_impl ends a one-thread step
-//     (end_step: the wall sums in the fixed-block order of integrate(), the walls, the
-//     counters), and, unless the step is the region's last, runs its guards (which cannot
-//     stop the run there: k is bounded by GuardMonitor::quiet_steps), marks the wall lists
-//     when they fall due and makes the next step's body context, before its own next pass
-//     1. The other threads start their pass 1 meanwhile: it reads nothing the master writes
-//     here, and the master reads nothing pass 1 writes but the range states of the step
-//     before (by parity). The master's time here is charged to its first range, so the
-//     balance gives that range less work.
-// Every thread reads the same range states, so all leave the region at the same step. The
-// halo is written only in pass 2 and read only in pass 1, the slots and their copies are
-// written only in pass 1, and the walls and the body context only in 3, so the two
-// barriers order them. A clump scene makes one step a region and ends it after the region,
-// where its clumps move (on every thread) and the halo follows them.
+//  2. (one barrier; an overlap stops the step here, before anything moves) each range
+//     integrates its bodies, forming the wall partials of its reduction blocks as
+//     integrate() does; a block a cut splits is formed part by part in range order, each
+//     part after the one before it (Owned::wait_block / publish_block); then it writes its
+//     bodies' records into the halo entries that other ranges read (Owned::halo_out);
+//  3. after the region the wall sums are taken in the fixed-block order of integrate();
+//     then, every kBalanceEvery steps, the cuts move.
+// The halo is written only in pass 2 and read only in pass 1, the slots and their copies are
+// written only in pass 1, so the barrier and the region's end order them.
 template <bool Bonds, bool Rotation, bool WithClumps>
-long World::owned_run(long k) {
+void World::owned_step() {
   const int nt = owned_.threads;
   const SlotCtx sx = slot_ctx();
-  BodyCtx bx = body_ctx();  // the master remakes it for each next step (its walls' frame)
+  const BodyCtx bx = body_ctx();
   BallContacts& C = contacts_;
   const std::size_t n = bodies.size();
   const std::size_t nw = static_cast<std::size_t>(n_walls());
-  const long none = Owned::RangeState::kNone;
+  const long none = std::numeric_limits<long>::max();
   slot_active_.resize(C.size());
   slot_listed_.resize(C.size());
-  for (Owned::RangeState& st : owned_.range)
-    for (int p = 0; p < 2; ++p) st.bad_slot[p] = st.bad_body[p] = none;
-  // Stamps unique within 2^32 owned steps (then the epoch wraps).
-  const std::uint64_t epoch0 = owned_.epoch;
-  owned_.epoch += static_cast<std::uint64_t>(k);
-  auto end_step = [&](int par, double max_d2) {
-    for (const Owned::RangeState& st : owned_.range) bonds_broken_ += st.broken[par];
-    max_disp_ = std::sqrt(max_d2);
-    sum_wall_blocks();  // the wall sums, as integrate() forms them: per wall, in block order
-    update_walls();
-    ++step_;
-    time_ += dt_;
-    ++owned_.steps_timed;
-  };
-  // Written by the master at a step's end (after the second barrier), read by every thread
-  // after the next step's first barrier.
-  long done = 0;  // steps completed
-  bool relist = false;
-  std::exception_ptr failed;
-  enum class Stop { Due, Slot, Body, Failed } why = Stop::Due;  // the master's record
+  // Unique within 2^32 owned steps (then the epoch wraps).
+  const std::uint64_t stamp = (++owned_.epoch & 0xffffffffu) << 32;
   const double region0 = omp_get_wtime();
   // The team may be smaller than nt (OpenMP may grant fewer threads than asked, and tests
   // cap it with settings.team_cap; a region nested where it cannot get threads takes the
@@ -1424,59 +1375,48 @@ long World::owned_run(long k) {
     const std::size_t tid = static_cast<std::size_t>(omp_get_thread_num());
     const std::size_t team = static_cast<std::size_t>(omp_get_num_threads());
     const std::size_t T = static_cast<std::size_t>(nt);
-    double serial_s = 0.0;  // the master's end of the last step (3 above)
-    for (long j = 0; j < k; ++j) {
-      const int par = static_cast<int>(j & 1);
-      const std::uint64_t stamp = ((epoch0 + static_cast<std::uint64_t>(j) + 1) & 0xffffffffu)
-                                  << 32;
-      for (std::size_t t = tid; t < T; t += team) {
-        const double t0 = omp_get_wtime();
-        SlotCtx x = sx;
-        x.owned = true;
-        x.own_end = static_cast<std::uint32_t>(owned_.body_begin[t + 1]);
-        x.sink = static_cast<std::uint32_t>(owned_.sink(n, t));
-        long bad = none, broken = 0;
-        // The range's halo entries (written by their bodies' ranges in the last pass 2).
-        for (std::size_t e = n + owned_.halo_begin[t]; e < n + owned_.halo_begin[t + 1]; ++e) {
-          if (e % 2 == 0) __builtin_prefetch(sx.kp + 4 * e);
-          __builtin_prefetch(sx.kv + 8 * e);
-        }
-        BallContacts& X = owned_.cross[t];
-        if (X.size() > 0) {
-          // Their overlaps and breaks are counted by the range that owns their i.
-          long bad_x = none, broken_x = 0;
-          SlotCtx xj = x;
-          xj.j_only = true;
-          contact_slots<Bonds>(X, X.j.data(), 0, X.size(), xj, owned_.cross_act[t].data(),
-                               owned_.cross_listed[t].data(), bad_x, broken_x);
-        }
-        const std::size_t s0 = owned_.slot_begin[t], s1 = owned_.slot_begin[t + 1];
-        contact_slots<Bonds>(C, owned_.jmap.data(), s0, s1, x, slot_active_.data() + s0,
-                             slot_listed_.data(), bad, broken);
-        Owned::RangeState& st = owned_.range[t];
-        st.bad_slot[par] = bad;
-        st.broken[par] = broken;
-        const double dt = omp_get_wtime() - t0;
-        st.contact_s += dt + serial_s;
-        serial_s = 0.0;
-        st.total_contact_s += dt;
+    for (std::size_t t = tid; t < T; t += team) {
+      const double t0 = omp_get_wtime();
+      SlotCtx x = sx;
+      x.owned = true;
+      x.own_end = static_cast<std::uint32_t>(owned_.body_begin[t + 1]);
+      x.sink = static_cast<std::uint32_t>(owned_.sink(n, t));
+      long bad = none, broken = 0;
+      // The range's halo entries (written by their bodies' ranges in the last pass 2).
+      for (std::size_t e = n + owned_.halo_begin[t]; e < n + owned_.halo_begin[t + 1]; ++e) {
+        if (e % 2 == 0) __builtin_prefetch(sx.kp + 4 * e);
+        __builtin_prefetch(sx.kv + 8 * e);
       }
+      BallContacts& X = owned_.cross[t];
+      if (X.size() > 0) {
+        // Their overlaps and breaks are counted by the range that owns their i.
+        long bad_x = none, broken_x = 0;
+        SlotCtx xj = x;
+        xj.j_only = true;
+        contact_slots<Bonds>(X, X.j.data(), 0, X.size(), xj, owned_.cross_act[t].data(),
+                             owned_.cross_listed[t].data(), bad_x, broken_x);
+      }
+      const std::size_t s0 = owned_.slot_begin[t], s1 = owned_.slot_begin[t + 1];
+      contact_slots<Bonds>(C, owned_.jmap.data(), s0, s1, x, slot_active_.data() + s0,
+                           slot_listed_.data(), bad, broken);
+      Owned::RangeState& st = owned_.range[t];
+      st.bad_slot = bad;
+      st.bad_body = none;
+      st.broken = broken;
+      const double dt = omp_get_wtime() - t0;
+      st.contact_s += dt;
+      st.total_contact_s += dt;
+    }
 #pragma omp barrier
-      long any_bad = none;
-      for (const Owned::RangeState& st : owned_.range)
-        any_bad = std::min(any_bad, st.bad_slot[par]);
-      if (any_bad != none || failed) {
-        if (tid == 0) why = any_bad != none ? Stop::Slot : Stop::Failed;
-        break;
-      }
-      const double margin = list_margin_;  // this step's (the master sets the next's in 3)
+    long any_bad = none;
+    for (const Owned::RangeState& st : owned_.range) any_bad = std::min(any_bad, st.bad_slot);
+    if (any_bad == none) {
       for (std::size_t t = tid; t < T; t += team) {
         const double t0 = omp_get_wtime();
-        const std::size_t b0 = owned_.body_begin[t], b1 = owned_.body_begin[t + 1];
-        if (relist) list_walls_of(b0, b1);
         const std::vector<std::uint32_t>& out = owned_.halo_out[t];
         double max_d2 = 0.0, waited = 0.0;
         long bad_b = none;
+        const std::size_t b0 = owned_.body_begin[t], b1 = owned_.body_begin[t + 1];
         // Block by block (integrate()'s kBlock), each block's wall partials formed in body
         // order as integrate() forms them. A block a cut splits is formed in parts, one per
         // range, in range order: a part that does not start its block (the range's head)
@@ -1510,84 +1450,51 @@ long World::owned_run(long k) {
         // prefetch for writing).
         for (const std::uint32_t e : out) stream_halo_entry(n, e);
 #if defined(__SSE2__)
-        _mm_sfence();  // streaming stores are weakly ordered: before the next barrier
+        _mm_sfence();  // streaming stores are weakly ordered: before the region's end
 #endif
         Owned::RangeState& st = owned_.range[t];
-        st.bad_body[par] = bad_b;
-        st.max_d2[par] = max_d2;
+        st.bad_body = bad_b;
+        st.max_d2 = max_d2;
         // The balance sees the range's own work, not its wait on the range before it.
         const double dt = omp_get_wtime() - t0 - waited;
         st.body_s += dt;
         st.total_body_s += dt;
       }
-#pragma omp barrier
-      long bad_b = none;
-      double max_d2 = 0.0;
-      for (const Owned::RangeState& st : owned_.range) {
-        bad_b = std::min(bad_b, st.bad_body[par]);
-        max_d2 = std::max(max_d2, st.max_d2[par]);
-      }
-      if (bad_b != none) {
-        if (tid == 0) why = Stop::Body;
-        break;
-      }
-      const bool last = j + 1 == k || 2.0 * std::sqrt(max_d2) > margin;
-      if constexpr (!WithClumps) {
-        if (tid == 0) {
-          const double t0 = omp_get_wtime();
-          end_step(par, max_d2);
-          done = j + 1;
-          if (!last) {
-            try {
-              guards_.after_step(*this);
-            } catch (...) {  // not expected (quiet_steps); stops the region at the next step
-              failed = std::current_exception();
-            }
-            relist = wall_lists_due();
-            if (relist) mark_wall_lists();
-            bx = body_ctx();
-          }
-          serial_s = omp_get_wtime() - t0;
-        }
-      }
-      if (last) break;
     }
   }
   region_s_ += omp_get_wtime() - region0;
-  const int par = static_cast<int>(done & 1);  // the step that stopped the region, if one did
-  if (why == Stop::Slot || why == Stop::Failed) {
-    owned_.valid = false;
-    long bad = none;
-    for (const Owned::RangeState& st : owned_.range) {
-      bad = std::min(bad, st.bad_slot[par]);
-      bonds_broken_ += st.broken[par];
-    }
-    if (bad != none) {
-      std::fill(acc_force_.begin(), acc_force_.end(), Vec3{});
-      std::fill(acc_torque_.begin(), acc_torque_.end(), Vec3{});
-      throw_ball_overlap(bad);
-    }
-    std::rethrow_exception(failed);
+  ++region_steps_;
+  long bad = none, bad_b = none;
+  double max_d2 = 0.0;
+  for (const Owned::RangeState& st : owned_.range) {
+    bad = std::min(bad, st.bad_slot);
+    bonds_broken_ += st.broken;
   }
-  if (why == Stop::Body) {
+  if (bad == none)  // else pass 2 did not run
+    for (const Owned::RangeState& st : owned_.range) {
+      bad_b = std::min(bad_b, st.bad_body);
+      max_d2 = std::max(max_d2, st.max_d2);
+    }
+  if (bad != none) {
+    std::fill(acc_force_.begin(), acc_force_.end(), Vec3{});
+    std::fill(acc_torque_.begin(), acc_torque_.end(), Vec3{});
     owned_.valid = false;
-    for (const Owned::RangeState& st : owned_.range) bonds_broken_ += st.broken[par];
-    long bad_b = none;
-    for (const Owned::RangeState& st : owned_.range) bad_b = std::min(bad_b, st.bad_body[par]);
+    throw_ball_overlap(bad);
+  }
+  if (bad_b != none) {
+    owned_.valid = false;
     throw_body_bad(bad_b);
   }
+  // Clump members were only given their sums above; their clumps move them now (and the
+  // halo copies with them).
   if constexpr (WithClumps) {
-    // Clump members were only given their sums above; their clumps move them now (and the
-    // halo copies with them).
-    double max_d2 = 0.0;
-    for (const Owned::RangeState& st : owned_.range) max_d2 = std::max(max_d2, st.max_d2[0]);
     max_d2 = std::max(max_d2, integrate_clumps(Rotation));
     refresh_halo();
-    end_step(0, max_d2);
-    done = 1;
   }
-  region_steps_ += done;
-  return done;
+  max_disp_ = std::sqrt(max_d2);
+  // The wall sums, as integrate() forms them: per wall, the partials in block order.
+  sum_wall_blocks();
+  if (++owned_.steps_timed >= Owned::kBalanceEvery) rebalance_owned();
 }
 
 // Range t's copy of its crossing slots' state: what the kernel reads of a slot (its pair,

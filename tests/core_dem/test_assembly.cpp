@@ -214,12 +214,11 @@ TEST(Assembly, BitwiseIdenticalAtOneAndTwoThreads) {
 
 
 // Without the walls' frame (affine_rebuild off) the wall lists are refreshed between
-// rebuilds, when a wall has drifted far enough; on several threads that happens inside the
-// region that runs many steps, each range listing its own bodies before its body pass.
-// Reference: the one-thread run, one step() call of 6,000 steps with the top wall driven
-// fast: the lists fall due 25 times before it reaches the balls (about step 4,500), most of
-// them inside a region. With the in-region refresh left out, the 2-thread runs miss the
-// wall's first contacts and fail (checked).
+// rebuilds, when a wall has drifted far enough. Reference: the one-thread run, one step()
+// call of 6,000 steps with the top wall driven fast: the lists fall due 25 times before it
+// reaches the balls (about step 4,500). On 2 threads (and 3 ranges on a team of 2) the same
+// bits. (Session 25 tried refreshing them inside a many-step parallel region; with that
+// refresh left out, this test failed: the 2-thread runs missed the wall's first contacts.)
 TEST(Assembly, BitwiseIdenticalWithoutTheWallsFrame) {
   auto run = [](int threads, int team_cap) {
     World w;

@@ -144,45 +144,10 @@ TEST(Guards, ServoThatDoesNotConvergeNamesTheWallAndTarget) {
   expect_contains(m, "raise the servo gain or its speed cap (now 0.5 and 1e-06 m/s)");
 }
 
-// GuardMonitor::quiet_steps, against the oracle the scene above gives: its servo is off its
-// target at every step (the cap keeps the wall from reaching the ball), so after_step for step
-// s + j stops the run at s + j = 501, and with check_every 100 the checks come at every
-// hundredth step; the calls before both cannot stop it. World::step runs that many steps'
-// guards inside its multi-thread region, so a count one too high would let a guard stop the
-// run from inside it.
-TEST(Guards, QuietStepsCountTheCallsThatCannotStopTheRun) {
-  World w;
-  w.settings.fixed_dt = 1e-5;
-  w.planes.push_back(floor_plane(1e5));
-  w.planes[0].area = 1e-2;
-  Servo& s = w.planes[0].servo;
-  s.enabled = true;
-  s.target_stress = 1e5;
-  s.max_speed = 1e-6;
-  s.max_steps_off = 500;
-  w.bodies.add_sphere({0, 0, 0.055}, 0.005, 2150.0);
-  for (long step = 0; step < 500; ++step) {
-    ASSERT_EQ(w.step_count(), step);
-    const long oracle = std::min(500 - step, 99 - step % 100);
-    ASSERT_EQ(w.guards().quiet_steps(w), oracle) << "at step " << step;
-    w.step(1);
-  }
-  EXPECT_EQ(w.guards().quiet_steps(w), 0);
-  EXPECT_THROW(w.step(1), DemError);
-  // Without the servo only the checks count; with them off too, nothing stops a step.
-  World v;
-  v.settings.fixed_dt = 1e-5;
-  v.planes.push_back(floor_plane(1e5));
-  v.bodies.add_sphere({0, 0, 0.055}, 0.005, 2150.0);
-  v.step(7);
-  EXPECT_EQ(v.guards().quiet_steps(v), 92);
-  v.settings.guards.check_every = 0;
-  EXPECT_EQ(v.guards().quiet_steps(v), std::numeric_limits<long>::max());
-}
-
-// Each guard on two threads, against the same scene on one (the reference): several steps
-// run in one parallel region there, the guards of all but its last inside it, so a guard must
-// still stop the run at the same step, with the same message, and leave the same state.
+// Each guard on two threads, against the same scene on one (the reference): a guard must stop
+// the run at the same step, with the same message, and leave the same state. (Session 25
+// tried running many steps in one parallel region with the guards inside it; with the
+// guards one step too late there this test failed, through the servo scene's strain energy.)
 TEST(Guards, StopTheRunAtTheSameStepOnTwoThreads) {
   struct Scene {
     const char* name;

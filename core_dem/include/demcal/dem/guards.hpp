@@ -37,10 +37,6 @@ class GuardMonitor {
  public:
   // After every step: wall work, the servo counters and, every check_every steps, the checks.
   void after_step(const World& w);
-  // How many of the next after_step calls cannot stop the run, whatever the steps do: none
-  // reaches a check step, and no servo's off-target count (which grows by at most one a
-  // step) can pass its limit. World::step makes that many inside its multi-thread region.
-  long quiet_steps(const World& w) const;
   // Starts the energy balance afresh (after radii, laws or bonds changed the stored energy).
   void reset_energy() { have_baseline_ = false; }
   // The bodies were renumbered: the prescribed-motion list is remade before its next use.

@@ -169,8 +169,7 @@ class World {
   const GuardMonitor& guards() const { return guards_; }
   // Where the multi-thread steps' time went, summed since the last reset (for benchmarks;
   // wall-clock, so not deterministic): per range, its contact pass and its body pass; the
-  // parallel regions whole (one runs up to kBalanceEvery steps, each step's end on the master
-  // thread included); and the steps counted. A one-thread step adds nothing.
+  // parallel regions whole; and the steps counted. A one-thread step adds nothing.
   struct ThreadProfile {
     std::vector<double> contact_s, body_s;
     double region_s = 0.0;
@@ -196,11 +195,6 @@ class World {
   void rebuild();
   void update_timestep();
   void update_wall_lists();
-  void mark_wall_lists();                             // its state besides the bodies'
-  void list_walls_of(std::size_t b0, std::size_t b1);  // its bodies' part, for [b0, b1)
-  bool wall_lists_due() const {
-    return !frame_used_ && max_disp_ + wall_list_disp_ + wall_drift_ > skin_;
-  }
   void update_slot_damping();
   template <bool Bonds>
   void ball_ball_forces();
@@ -291,7 +285,7 @@ class World {
   std::vector<WallPartial> wall_partials_;
   std::vector<WallPartial> wall_sums_;
   void sum_wall_blocks();
-  // The owned multi-thread step (world.cpp, owned_run): per range a body range, its slot
+  // The owned multi-thread step (world.cpp, owned_step): per range a body range, its slot
   // range and the crossing slots (j owned by this range, i by an earlier one) that reach
   // its bodies, with a copy of their state that the range's own kernel pass reads; rebuilt
   // with the slots.
@@ -316,15 +310,12 @@ class World {
     std::vector<std::vector<std::uint32_t>> halo_out;
     std::vector<std::uint32_t> jmap;
     // What a range's passes report, a cache line per range (written by its thread only):
-    // the first bad slot or body, the bonds broken, the largest squared displacement, each
-    // by the parity of the step in its region (the master reads step j's while the other
-    // threads run step j + 1), the time of each pass since the last rebalance, and the same
-    // summed for thread_profile().
+    // the first bad slot or body, the bonds broken, the largest squared displacement, the
+    // time of each pass since the last rebalance, and the same summed for thread_profile().
     struct alignas(64) RangeState {
-      static constexpr long kNone = std::numeric_limits<long>::max();
-      long bad_slot[2] = {kNone, kNone}, bad_body[2] = {kNone, kNone}, broken[2] = {0, 0};
-      double max_d2[2] = {0.0, 0.0};
-      double contact_s = 0.0, body_s = 0.0, total_contact_s = 0.0, total_body_s = 0.0;
+      long bad_slot = std::numeric_limits<long>::max(), bad_body = bad_slot, broken = 0;
+      double max_d2 = 0.0, contact_s = 0.0, body_s = 0.0, total_contact_s = 0.0,
+             total_body_s = 0.0;
     };
     std::vector<RangeState> range;
     // Per reduction block, how far its wall partials have been formed in this step: the
@@ -381,7 +372,7 @@ class World {
   void stream_halo_entry(std::size_t n, std::size_t e);
   void rebalance_owned();
   template <bool Bonds, bool Rotation, bool WithClumps>
-  long owned_run(long k);
+  void owned_step();
   detail::SlotCtx slot_ctx();
   detail::BodyCtx body_ctx();
   [[noreturn]] void throw_ball_overlap(long bad);
