@@ -247,7 +247,8 @@ int run(int argc, char** argv, ens::Executor& executor) {
             << std::endl;
   std::cout << "executor: " << ens::backend_name(executor.backend()) << ", " << executor.ranks()
             << " rank(s) x " << executor.threads() << " thread(s)" << std::endl;
-  const cal::CalibrationResult result = cal::run_calibration(objective, config);
+  cal::CalibrationResult result = cal::run_calibration(objective, config);
+  result.fidelity_warning = cal::best_point_fidelity_warning(config, objective, result);
   if (!quiet)
     for (const ens::RankWork& w : executor.work())
       std::printf("rank %d: %ld runs, %.1f s in runs\n", w.rank, w.jobs, w.job_seconds);
@@ -271,6 +272,8 @@ int run(int argc, char** argv, ens::Executor& executor) {
               target.phi ? target.phi->value * deg : NAN,
               io::format_quantity(result.best.macro.c, io::Dim::Pressure).c_str(),
               target.c ? io::format_quantity(target.c->value, io::Dim::Pressure).c_str() : "-");
+  if (!result.fidelity_warning.empty())
+    std::cerr << "calibrate: warning: " << result.fidelity_warning << std::endl;
   std::cout << "wrote " << out << "/log.h5, summary.yaml, report.md" << std::endl;
   if (make_report) {
     if (config.model == "dem") {

@@ -10,9 +10,9 @@
 
 namespace demcal::cal {
 
-std::string write_best_point_run(const std::string& dir, const CalibrationConfig& config,
-                                 const Objective& objective, const CalibrationResult& result,
-                                 const io::Provenance& provenance, ens::Executor& executor) {
+std::map<std::string, std::string> best_point_overrides(const CalibrationConfig& config,
+                                                        const Objective& objective,
+                                                        const CalibrationResult& result) {
   // The overrides the objective applied to this point (Objective::model_input).
   std::map<std::string, std::string> overrides = config.fixed;
   const ParameterSpace& space = objective.space();
@@ -20,6 +20,22 @@ std::string write_best_point_run(const std::string& dir, const CalibrationConfig
     overrides[space[i].path] = space.scene_text(i, result.best.x.at(i));
   overrides["specimen.fidelity"] = config.fidelity;
   overrides["numerics.seed"] = std::to_string(result.best.seed);
+  return overrides;
+}
+
+std::string best_point_fidelity_warning(const CalibrationConfig& config,
+                                        const Objective& objective,
+                                        const CalibrationResult& result) {
+  if (config.model != "dem" || !result.ok) return "";
+  return exp::fidelity_range_warning(
+      exp::load_scene(config.scene_file, best_point_overrides(config, objective, result)));
+}
+
+std::string write_best_point_run(const std::string& dir, const CalibrationConfig& config,
+                                 const Objective& objective, const CalibrationResult& result,
+                                 const io::Provenance& provenance, ens::Executor& executor) {
+  const std::map<std::string, std::string> overrides =
+      best_point_overrides(config, objective, result);
   const exp::Scene scene = exp::load_scene(config.scene_file, overrides);
 
   std::vector<exp::TriaxialJob> jobs;

@@ -70,6 +70,12 @@ std::string summary_yaml(const CalibrationResult& r, const Objective& obj,
   o << "seed_spread:\n  seeds: [";
   for (std::size_t k = 0; k < r.spread.seeds.size(); ++k) o << (k ? ", " : "") << r.spread.seeds[k];
   o << "]\n  phi_sd: " << num(r.spread.phi_sd) << "\n  c_sd: " << num(r.spread.c_sd) << "\n";
+  std::string warning;  // a YAML double-quoted scalar
+  for (const char ch : r.fidelity_warning) {
+    if (ch == '"' || ch == '\\') warning += '\\';
+    warning += ch;
+  }
+  o << "fidelity_warning: \"" << warning << "\"\n";
   o << "stages:\n";
   for (const auto& s : r.stages)
     o << "  - {method: " << s.method << ", points: " << s.points
@@ -133,6 +139,7 @@ std::string report_markdown(const CalibrationResult& r, const Objective& obj,
   }
   o << "\nSum of squared normalised residuals " << num(r.chi2) << " over " << r.dof
     << " degrees of freedom.\n";
+  if (!r.fidelity_warning.empty()) o << "\n**Fidelity warning:** " << r.fidelity_warning << "\n";
   if (r.spread.seeds.size() > 1)
     o << "\nSeed-to-seed spread of the fitted point over " << r.spread.seeds.size()
       << " seeds: phi sd " << num(r.spread.phi_sd * kDeg, "%.3f") << " deg, c sd "

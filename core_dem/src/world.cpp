@@ -1889,40 +1889,71 @@ double World::kinetic_energy() const {
   return kinetic;
 }
 
+namespace {
+
+// The sum of term(0) + ... + term(n - 1) in fixed blocks of kBlock items, each block summed in
+// order and the blocks added in order: the same bits at any thread count.
+template <class Term>
+double block_sum(std::size_t n, int nt, Term&& term) {
+  const std::size_t n_blocks = (n + kBlock - 1) / kBlock;
+  std::vector<double> part(n_blocks, 0.0);
+  const std::ptrdiff_t nbs = static_cast<std::ptrdiff_t>(n_blocks);
+#pragma omp parallel for num_threads(nt) schedule(static) if (nt > 1 && nbs > 1)
+  for (std::ptrdiff_t k = 0; k < nbs; ++k) {
+    const std::size_t lo = static_cast<std::size_t>(k) * kBlock;
+    const std::size_t hi = std::min(n, lo + kBlock);
+    double sum = 0.0;
+    for (std::size_t i = lo; i < hi; ++i) sum += term(i);
+    part[static_cast<std::size_t>(k)] = sum;
+  }
+  double total = 0.0;
+  for (const double p : part) total += p;
+  return total;
+}
+
+}  // namespace
+
 Energies World::energies() const {
   // Everything at the time of the last force evaluation t_n: velocities are stored at
   // t_n + dt/2 and positions at t_n + dt, so both are taken back (leapfrog synchronisation).
+  // The strain sums go in fixed blocks over the threads (block_sum): the energy guard calls
+  // this every check_every steps, and serially it was the step's largest part outside the
+  // parallel region (5k balls, 2 threads: 0.6 % of the samples, about 2.3 us a step).
   Energies e;
   e.kinetic = kinetic_energy();
   const bool bonds = contacts_.has_bonds() && bond_law.has_value();
-  for (std::size_t c = 0; c < contacts_.size(); ++c) {
+  const int nt = step_threads();
+  const double contacts = block_sum(contacts_.size(), nt, [&](std::size_t c) {
     const std::uint32_t i = contacts_.i[c], j = contacts_.j[c];
     const double ri = bodies.radius[i], rj = bodies.radius[j];
+    double u = 0.0;
     if (contacts_.fn[c] > 0.0) {
       const Springs s = ball_ball_springs(ball_law, ri, rj);
-      e.strain += 0.5 * contacts_.fn[c] * contacts_.fn[c] / s.kn;
-      if (s.ks > 0.0) e.strain += 0.5 * norm2(contacts_.shear[c]) / s.ks;
+      u += 0.5 * contacts_.fn[c] * contacts_.fn[c] / s.kn;
+      if (s.ks > 0.0) u += 0.5 * norm2(contacts_.shear[c]) / s.ks;
     }
     if (bonds && contacts_.bonded[c]) {
       const BondGeometry g = bond_geometry(*bond_law, ri, rj);
-      e.strain += 0.5 * contacts_.bond_fn[c] * contacts_.bond_fn[c] / (g.kn * g.area);
-      e.strain += 0.5 * norm2(contacts_.bond_fs[c]) / (g.ks * g.area);
-      e.strain += 0.5 * contacts_.bond_mt[c] * contacts_.bond_mt[c] / (g.ks * g.polar);
-      e.strain += 0.5 * norm2(contacts_.bond_mb[c]) / (g.kn * g.inertia);
+      u += 0.5 * contacts_.bond_fn[c] * contacts_.bond_fn[c] / (g.kn * g.area);
+      u += 0.5 * norm2(contacts_.bond_fs[c]) / (g.ks * g.area);
+      u += 0.5 * contacts_.bond_mt[c] * contacts_.bond_mt[c] / (g.ks * g.polar);
+      u += 0.5 * norm2(contacts_.bond_mb[c]) / (g.kn * g.inertia);
     }
-  }
-  for (std::size_t b = 0; b < bodies.size(); ++b) {
+    return u;
+  });
+  const std::size_t nw = static_cast<std::size_t>(n_walls());
+  const double walls = block_sum(bodies.size(), nt, [&](std::size_t b) {
     const double r = bodies.radius[b];
     const Vec3 x = bodies.pos[b] - bodies.vel[b] * dt_;
+    double u = 0.0;
     for (std::size_t k = 0; k < planes.size(); ++k) {
       const Vec3 p = planes[k].point - planes[k].normal * (planes[k].speed * dt_);
       const double gap = dot(x - p, planes[k].normal) - r;
       if (gap < 0.0) {
         const Springs s = ball_wall_springs(planes[k].law, r);
-        e.strain += 0.5 * s.kn * gap * gap;
-        const std::size_t nw = static_cast<std::size_t>(n_walls());
+        u += 0.5 * s.kn * gap * gap;
         if ((b + 1) * nw <= wall_shear_.size() && s.ks > 0.0)
-          e.strain += 0.5 * norm2(wall_shear_[b * nw + k]) / s.ks;
+          u += 0.5 * norm2(wall_shear_[b * nw + k]) / s.ks;
       }
     }
     if (cylinder) {
@@ -1931,10 +1962,12 @@ Energies World::energies() const {
       const double gap = radius - std::sqrt(dx * dx + dy * dy) - r;
       if (gap < 0.0) {
         const Springs s = ball_wall_springs(cylinder->law, r);
-        e.strain += 0.5 * s.kn * gap * gap;
+        u += 0.5 * s.kn * gap * gap;
       }
     }
-  }
+    return u;
+  });
+  e.strain = contacts + walls;
   return e;
 }
 

@@ -3,6 +3,7 @@
 #include "demcal/exp/scene.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <numbers>
@@ -35,8 +36,13 @@ const std::vector<Fidelity>& levels() {
       // against the standard reference (reports/fidelity/levels/).
       {.name = "calib", .specimen_diameter = 0.10, .specimen_height = 0.20,
        .matrix_ball_diameter = 10e-3, .max_ball_diameter = 20e-3, .max_inertial_number = 3e-3,
-       .solid_fraction_scale = 0.82, .bond_gap_scale = 1.5,
-       .wall_friction_scale = 0.8},  // ~ 1,000 balls
+       .solid_fraction_scale = 0.82, .bond_gap_scale = 1.5, .wall_friction_scale = 0.8,
+       .checked_friction_min = 0.3, .checked_friction_max = 0.7,
+       .checked_note =
+           "at ball friction 0.3-0.68 calib's phi was within 0.51 deg and its c within 8 kPa of "
+           "standard's; at 0.99 it was 4-6 % weak in q_f, 1.2 deg low in phi on group A's scene "
+           "and 20 kPa low in c on group B's (reports/fidelity/levels/README.md, sections 7 "
+           "and 8)"},  // ~ 1,000 balls
       {"fast", 0.12, 0.24, 10e-3, 24e-3, 3e-3, 0.82},     // ~ 1,700 balls
       {"standard", 0.20, 0.40, 8e-3, 33e-3, 1e-3, 0.88},  // ~ 13,000 balls
       {"high", 0.305, 0.61, 7e-3, 51.2e-3, 1e-3, 0.95},   // ~ 68,000 balls
@@ -88,6 +94,20 @@ Grading parse_grading(const io::ConfigNode& g) {
 }
 
 }  // namespace
+
+std::string fidelity_range_warning(const Scene& scene) {
+  const Fidelity& f = scene.specimen.fidelity;
+  const double mu = scene.materials.ball_ball.friction;
+  if (!(f.checked_friction_max > 0.0)) return "";
+  if (mu >= f.checked_friction_min && mu <= f.checked_friction_max) return "";
+  char range[96];
+  std::snprintf(range, sizeof range, "ball friction %.4g is outside %.3g-%.3g", mu,
+                f.checked_friction_min, f.checked_friction_max);
+  return std::string(range) + ", the range over which the fidelity level `" + f.name +
+         "` was checked against `standard`: " + f.checked_note +
+         ". Check this result at `standard` (triaxial --fidelity standard with the fitted "
+         "values) or calibrate at a larger level.";
+}
 
 std::vector<std::string> fidelity_names() {
   std::vector<std::string> names;

@@ -213,6 +213,37 @@ TEST(Assembly, BitwiseIdenticalAtOneAndTwoThreads) {
 }
 
 
+// energies() sums its strain terms in fixed blocks over the threads: the same bits at any
+// thread count (the energy guard's decisions must not depend on it). Reference: the
+// one-thread sum of the same world; a bonded box with wall contacts, over several blocks of
+// slots and of bodies.
+TEST(Assembly, EnergiesAreTheSameAtAnyThreadCount) {
+  World w;
+  w.settings.threads = 1;
+  w.ball_law.effective_modulus = 1e8;
+  w.ball_law.friction = 0.5;
+  testing::add_box(w, 0.1, w.ball_law);
+  testing::random_packing(w, 4000, 0.002, 0.004, 0.1, 9);
+  w.planes[5].speed = 0.05;
+  w.step(300);
+  ParallelBondLaw b;
+  b.effective_modulus = 1e6;
+  b.tensile_strength = 1e4;
+  b.cohesion = 1e4;
+  w.bond_law = b;
+  w.install_bonds(5e-4);
+  w.step(200);
+  ASSERT_GT(w.contacts().size(), 2u * 1024u);
+  const Energies one = w.energies();
+  EXPECT_GT(one.strain, 0.0);
+  for (int threads : {2, 3}) {
+    w.settings.threads = threads;
+    const Energies e = w.energies();
+    EXPECT_EQ(e.strain, one.strain) << threads << " threads";
+    EXPECT_EQ(e.kinetic, one.kinetic) << threads << " threads";
+  }
+}
+
 // Without the walls' frame (affine_rebuild off) the wall lists are refreshed between
 // rebuilds, when a wall has drifted far enough. Reference: the one-thread run, one step()
 // call of 6,000 steps with the top wall driven fast: the lists fall due 25 times before it

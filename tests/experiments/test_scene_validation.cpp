@@ -271,6 +271,28 @@ curve:
   }
 }
 
+// The ball-friction range over which `calib` was checked against `standard` (0.3-0.7,
+// reports/fidelity/levels/README.md): a scene outside it is warned, naming the friction, the
+// range and the check; inside it, or at a level without such a check, nothing is said.
+TEST(SceneValidation, FidelityRangeWarningNamesTheFrictionAndTheRange) {
+  const std::string file = kConfigs + "/scenes/weng2013_groupB.yaml";
+  auto warning = [&](const char* fidelity, const char* mu) {
+    return exp::fidelity_range_warning(exp::load_scene(
+        file, {{"specimen.fidelity", fidelity}, {"materials.ball_ball.friction", mu}}));
+  };
+  const std::string w = warning("calib", "0.988913");
+  EXPECT_NE(w.find("ball friction 0.9889 is outside 0.3-0.7"), std::string::npos) << w;
+  EXPECT_NE(w.find("`calib` was checked against `standard`"), std::string::npos) << w;
+  EXPECT_NE(w.find("4-6 % weak in q_f"), std::string::npos) << w;
+  EXPECT_NE(w.find("Check this result at `standard`"), std::string::npos) << w;
+  EXPECT_NE(warning("calib", "0.2"), "");
+  EXPECT_EQ(warning("calib", "0.5"), "");
+  EXPECT_EQ(warning("calib", "0.7"), "");  // the range's ends are inside it
+  EXPECT_EQ(warning("calib", "0.3"), "");
+  EXPECT_EQ(warning("standard", "0.988913"), "");
+  EXPECT_EQ(warning("ci", "0.988913"), "");
+}
+
 TEST(SceneValidation, MissingSceneFileIsAConfigError) {
   try {
     exp::load_scene("/nonexistent/scene.yaml");

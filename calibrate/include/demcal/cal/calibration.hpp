@@ -37,6 +37,9 @@ struct CalibrationResult {
   int jacobian_rank = 0;
   SeedSpread spread;
   double wall_seconds = 0;
+  // Set by the caller (best_point_fidelity_warning): the fit lies outside the range its
+  // fidelity level was checked over; written into summary.yaml and report.md.
+  std::string fidelity_warning;
 };
 
 // Runs the strategy of `config.optimizer` on `objective` (which carries the budget).

@@ -58,6 +58,11 @@ struct Fidelity {
   // standard), so the same friction adds more strength. `calib` scales it by a factor picked
   // by the fidelity study (reports/fidelity/levels/wall_friction/).
   double wall_friction_scale = 1.0;
+  // The balls' friction over which the level was checked against `standard` (the fidelity
+  // study, at several fitted points) and where that check is written; both empty at levels
+  // not checked so. fidelity_range_warning() names a scene outside it.
+  double checked_friction_min = 0.0, checked_friction_max = 0.0;
+  const char* checked_note = "";
 };
 
 // The PFC porosity a level generates for a scene porosity n: 1 - scale (1 - n).
@@ -199,6 +204,11 @@ Scene parse_scene(const YAML::Node& document, const std::string& source_name,
 // the file does not write is added (io::set_or_add_scalar_by_path); the parser then rejects
 // one it does not know, with its path.
 Scene load_scene(const std::string& file, const std::map<std::string, std::string>& overrides = {});
+
+// Empty, or a warning that the scene's ball friction lies outside the range its level was
+// checked over (Fidelity::checked_friction_min/max), naming the friction, the range, what the
+// check found and what to do.
+std::string fidelity_range_warning(const Scene& scene);
 
 // The fidelity levels shipped with demcal, by name (ci, calib, fast, standard, high, full).
 Fidelity fidelity_level(const std::string& name);
