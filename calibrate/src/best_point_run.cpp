@@ -27,8 +27,17 @@ std::string best_point_fidelity_warning(const CalibrationConfig& config,
                                         const Objective& objective,
                                         const CalibrationResult& result) {
   if (config.model != "dem" || !result.ok) return "";
-  return exp::fidelity_range_warning(
-      exp::load_scene(config.scene_file, best_point_overrides(config, objective, result)));
+  const std::map<std::string, std::string> overrides =
+      best_point_overrides(config, objective, result);
+  const std::string warning =
+      exp::fidelity_range_warning(exp::load_scene(config.scene_file, overrides));
+  if (warning.empty()) return "";
+  // The check at `standard`, as a command: the fitted point's overrides but its level.
+  std::string command = "triaxial --scene " + config.scene_file + " --fidelity standard";
+  for (const auto& [path, value] : overrides)
+    if (path != "specimen.fidelity") command += " --set " + path + "=" + value;
+  return warning + " The check at `standard` (every target pressure; 1-2 min per pressure "
+                   "on one core): `" + command + "`";
 }
 
 std::string write_best_point_run(const std::string& dir, const CalibrationConfig& config,

@@ -291,6 +291,8 @@ def calibration_page(run_dir, out_dir, target=None):
                                                    figures.DEG), ""],
                    ["c sd over seeds (MPa)", fmt(s["seed_spread"].get("c_sd"), ".4f", MPA), ""]]
                   if len(seeds) > 1 else []))
+    if s.get("fidelity_warning"):
+        page.para("Fidelity warning: " + s["fidelity_warning"])
     rows, pts = [], []
     for t in s.get("tests", []):
         def pair(key, spec, scale):
