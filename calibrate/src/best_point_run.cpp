@@ -35,7 +35,7 @@ std::string best_point_fidelity_warning(const CalibrationConfig& config,
   // The check at `standard`, as a command: the fitted point's overrides but its level.
   std::string command = "triaxial --scene " + config.scene_file + " --fidelity standard";
   for (const auto& [path, value] : overrides)
-    if (path != "specimen.fidelity") command += " --set " + path + "=" + value;
+    if (path != "specimen.fidelity") command += " --set '" + path + "=" + value + "'";
   return warning + " The check at `standard` (every target pressure; 1-2 min per pressure "
                    "on one core): `" + command + "`";
 }
