@@ -36,8 +36,8 @@ std::string best_point_fidelity_warning(const CalibrationConfig& config,
   std::string command = "triaxial --scene " + config.scene_file + " --fidelity standard";
   for (const auto& [path, value] : overrides)
     if (path != "specimen.fidelity") command += " --set '" + path + "=" + value + "'";
-  return warning + " The check at `standard` (every target pressure; 1-2 min per pressure "
-                   "on one core): `" + command + "`";
+  return warning + " That command here (every target pressure, 1-2 min each on one core): `" +
+         command + "`";
 }
 
 std::string write_best_point_run(const std::string& dir, const CalibrationConfig& config,

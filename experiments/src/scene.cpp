@@ -106,7 +106,7 @@ std::string fidelity_range_warning(const Scene& scene) {
   return std::string(range) + ", the range over which the fidelity level `" + f.name +
          "` was checked against `standard`: " + f.checked_note +
          ". Check this result at `standard` (triaxial --fidelity standard with the fitted "
-         "values) or calibrate at a larger level.";
+         "values), or calibrate at a larger level.";
 }
 
 std::vector<std::string> fidelity_names() {
