@@ -44,12 +44,15 @@ const char* kUsage =
     "usage: calibrate --target NAME [--config FILE] [--fidelity ci|calib|fast|standard|high|full]\n"
     "                 [--seed N] [--out DIR] [--budget N] [--wall-time SECONDS]\n"
     "                 [--optimizer ceres|bobyqa|sbplx|crs2|direct_l] [--model dem|fake]\n"
-    "                 [--threads N] [--quiet] [--check] [--no-report]\n"
+    "                 [--threads N] [--refine-at LEVEL] [--quiet] [--check] [--no-report]\n"
     "  --check: exit 4 unless fitted phi is within 1.0 deg and c within 0.02 MPa of the\n"
     "  target's envelope (the CI calibration check).\n"
     "  --config defaults to configs/calibrations/<target>.yaml; --out to "
     "runs/<target>-<fidelity>.\n"
     "  Rerun the same command with the same --out to resume: finished evaluations are reused.\n"
+    "  --refine-at LEVEL: after the fit, correct it at a larger level (standard, say) by up to\n"
+    "  3 Gauss-Newton steps with the fit's Jacobian on that level's residuals (the config's\n"
+    "  `refine:`); each step is one triaxial set at LEVEL.\n"
     "  --no-report: skip the rerun of the fitted point with cycles (<out>/best) and the plotted\n"
     "  report (<out>/report/index.html, report.md); `report <out>` makes it later.\n"
     "  Exit codes: 0 ok, 1 no evaluation succeeded, 2 bad input, 3 an output cannot be written,\n"
@@ -133,7 +136,7 @@ int run(int argc, char** argv, ens::Executor& executor) {
     }
     static const std::vector<std::string> flags{"--target",    "--config", "--fidelity",  "--seed",
                                                 "--out",       "--budget", "--optimizer", "--model",
-                                                "--wall-time", "--threads"};
+                                                "--wall-time", "--threads", "--refine-at"};
     if (std::find(flags.begin(), flags.end(), a) == flags.end())
       throw UsageError("unknown option \"" + a + "\" (allowed: " + join_names(flags) +
                        ", --quiet, --check, --no-report, --help)");
@@ -167,6 +170,12 @@ int run(int argc, char** argv, ens::Executor& executor) {
     config.optimizer.global_stage = "none";
   }
   if (args.count("--model")) config.model = choose("--model", args["--model"], {"dem", "fake"});
+  if (args.count("--refine-at")) {
+    config.refine_fidelity = choose("--refine-at", args["--refine-at"], exp::fidelity_names());
+    if (config.refine_fidelity == config.fidelity)
+      throw UsageError("--refine-at " + config.refine_fidelity +
+                       " must differ from the calibration's fidelity (" + config.fidelity + ")");
+  }
 
   const cal::Target target = cal::load_target_file(cal::resolve_target(config.target, root));
   const std::string out =
@@ -274,6 +283,23 @@ int run(int argc, char** argv, ens::Executor& executor) {
               target.c ? io::format_quantity(target.c->value, io::Dim::Pressure).c_str() : "-");
   if (!result.fidelity_warning.empty())
     std::cerr << "calibrate: warning: " << result.fidelity_warning << std::endl;
+  const cal::RefineResult& rf = result.refine;
+  if (!rf.fidelity.empty()) {
+    std::printf("refined at %s (%d evaluations; %s):\n", rf.fidelity.c_str(), rf.evaluations,
+                rf.message.c_str());
+    if (rf.ok) {
+      for (std::size_t i = 0; i < rf.parameters.size(); ++i)
+        std::printf("  %-16s %s\n", rf.parameters[i].name.c_str(),
+                    io::format_quantity(rf.parameters[i].value, objective.space()[i].dim).c_str());
+      std::printf("  phi %.2f deg, c %s at %s (the fit there: %.2f deg, %s); objective %.6g "
+                  "(the fit there: %.6g)\n",
+                  rf.best.macro.phi * deg,
+                  io::format_quantity(rf.best.macro.c, io::Dim::Pressure).c_str(),
+                  rf.fidelity.c_str(), rf.start.macro.phi * deg,
+                  io::format_quantity(rf.start.macro.c, io::Dim::Pressure).c_str(),
+                  rf.best.objective, rf.start.objective);
+    }
+  }
   std::cout << "wrote " << out << "/log.h5, summary.yaml, report.md" << std::endl;
   if (make_report) {
     if (config.model == "dem") {

@@ -32,6 +32,9 @@ std::string best_point_fidelity_warning(const CalibrationConfig& config,
   const std::string warning =
       exp::fidelity_range_warning(exp::load_scene(config.scene_file, overrides));
   if (warning.empty()) return "";
+  if (result.refine.ok)
+    return warning + " This calibration refined its fit at `" + result.refine.fidelity +
+           "`: see that result.";
   // The check at `standard`, as a command: the fitted point's overrides but its level.
   std::string command = "triaxial --scene " + config.scene_file + " --fidelity standard";
   for (const auto& [path, value] : overrides)

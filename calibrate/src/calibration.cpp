@@ -2,6 +2,7 @@
 #include "demcal/cal/calibration.hpp"
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 
 namespace demcal::cal {
@@ -47,6 +48,76 @@ std::vector<ParameterEstimate> estimate_uncertainty(const ParameterSpace& space,
     e.at_bound = u[i] <= 1e-9 || u[i] >= 1 - 1e-9;
     out.push_back(e);
   }
+  return out;
+}
+
+RefineResult run_refine_stage(Objective& objective, const Point& x, const Jacobian& jac,
+                              const std::string& fidelity, int iterations) {
+  RefineResult out;
+  out.fidelity = fidelity;
+  const ParameterSpace& space = objective.space();
+  const std::size_t n = space.size();
+  objective.set_fidelity(fidelity);
+  auto run = [&](const Point& p) {
+    ++out.evaluations;
+    return objective.evaluate_batch_uncounted({p}, "refine").front();
+  };
+  out.start = run(x);
+  if (!out.start.ok) {
+    out.message = "the fit failed at " + fidelity + ": " + out.start.failure;
+    return out;
+  }
+  out.ok = true;
+  out.best = out.start;
+  Eigen::MatrixXd J(jac.rows, n);
+  for (std::size_t r = 0; r < jac.rows; ++r)
+    for (std::size_t i = 0; i < n; ++i) J(r, i) = jac.J[r * n + i];
+  const Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> solver(J);
+  out.message = "stopped after " + std::to_string(iterations) + " steps";
+  for (int it = 0; it < iterations; ++it) {
+    if (objective.seconds_left() <= 0) {
+      out.message = "stopped by the wall-time budget";
+      break;
+    }
+    Eigen::VectorXd r(out.best.residuals.size());
+    for (std::size_t k = 0; k < out.best.residuals.size(); ++k) r(k) = out.best.residuals[k];
+    if (static_cast<std::size_t>(r.size()) != jac.rows) {
+      out.message = "the residuals at " + fidelity + " do not match the Jacobian's";
+      break;
+    }
+    const Eigen::VectorXd du = -solver.solve(r);
+    const std::vector<double> u0 = space.to_unit(out.best.x);
+    bool better = false, converged = false;
+    for (double scale : {1.0, 0.5}) {
+      std::vector<double> u(n);
+      double moved = 0;
+      for (std::size_t i = 0; i < n; ++i) {
+        u[i] = std::clamp(u0[i] + scale * du(static_cast<Eigen::Index>(i)), 0.0, 1.0);
+        moved = std::max(moved, std::abs(u[i] - u0[i]));
+      }
+      if (moved < 1e-4) {  // nothing left to correct (in unit coordinates)
+        converged = true;
+        break;
+      }
+      const Evaluation e = run(space.from_unit(u));
+      if (e.ok && e.objective < out.best.objective) {
+        out.best = e;
+        better = true;
+        break;
+      }
+    }
+    if (converged) {
+      out.message = "converged after " + std::to_string(it) + " steps";
+      break;
+    }
+    if (!better) {
+      out.message = "stopped after " + std::to_string(it) + " steps: the next did not lower the "
+                    "objective at " + fidelity;
+      break;
+    }
+  }
+  int rank = 0;
+  out.parameters = estimate_uncertainty(space, out.best.x, jac, &rank);
   return out;
 }
 
@@ -109,6 +180,9 @@ CalibrationResult run_calibration(Objective& objective, const CalibrationConfig&
   };
   result.spread.phi_sd = sd(result.spread.phi);
   result.spread.c_sd = sd(result.spread.c);
+  if (!config.refine_fidelity.empty())
+    result.refine = run_refine_stage(objective, result.best.x, jac, config.refine_fidelity,
+                                     config.refine_iterations);
   result.wall_seconds = objective.elapsed_seconds();
   return result;
 }

@@ -213,6 +213,15 @@ CalibrationConfig parse_calibration_config(const YAML::Node& document,
     opt.xtol = o->number_or("xtol", opt.xtol, io::Range::positive());
     opt.initial_step = o->number_or("initial_step", opt.initial_step, io::Range::closed(1e-6, 1));
   }
+  if (auto r = root.optional_child("refine")) {
+    c.refine_fidelity = r->choice_or("fidelity", exp::fidelity_names(), "standard");
+    c.refine_iterations =
+        static_cast<int>(r->integer_or("iterations", c.refine_iterations, io::Range::closed(1, 10)));
+    if (c.refine_fidelity == c.fidelity)
+      diag.error(r->path_of("fidelity"), "must differ from the calibration's fidelity (" +
+                                             c.fidelity + "): the refine stage corrects a fit "
+                                             "made at a smaller level");
+  }
   c.penalty = root.number_or("penalty", c.penalty, io::Range::positive());
   if (auto b = root.optional_child("budget")) {
     c.max_evaluations = b->integer_or("evaluations", c.max_evaluations, io::Range::at_least(1));

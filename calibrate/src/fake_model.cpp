@@ -53,7 +53,11 @@ MacroResult FakeModel::evaluate(const ModelInput& in) const {
   MacroResult r;
   r.dem_runs = static_cast<int>(in.tests.size());
   const std::string why = options_.failure ? options_.failure(in) : std::string();
-  const double phi = (18 + 42 * mu / (mu + 0.5) - 40 * (n - 0.2)) * deg;
+  // The bias is added apart, so that without one phi keeps its bits (the twin experiments'
+  // paths depend on them).
+  const auto bias = options_.phi_bias_deg.find(in.fidelity);
+  const double phi = (18 + 42 * mu / (mu + 0.5) - 40 * (n - 0.2)) * deg +
+                     (bias != options_.phi_bias_deg.end() ? bias->second * deg : 0.0);
   const double c = 0.114 * std::pow(Eb / 0.35, 0.7) * std::pow(coh, 0.3);
   const double Kp = (1 + std::sin(phi)) / (1 - std::sin(phi));
   for (std::size_t j = 0; j < in.tests.size(); ++j) {
@@ -126,6 +130,8 @@ void add_fake_jobs(ens::Executor& executor) {
 BatchModel make_fake_model(const FakeModelOptions& options, ens::Executor& executor) {
   if (options.failure)
     throw std::invalid_argument("make_fake_model: a failure function cannot be sent to ranks");
+  if (!options.phi_bias_deg.empty())
+    throw std::invalid_argument("make_fake_model: a per-level bias is not sent to ranks");
   add_fake_jobs(executor);
   const double noise = options.noise, delay = options.delay_seconds;
   return [noise, delay, &executor](const std::vector<ModelInput>& inputs) {

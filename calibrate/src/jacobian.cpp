@@ -10,7 +10,10 @@ Jacobian unit_jacobian(Objective& objective, const Point& x, double step, const 
   const ParameterSpace& space = objective.space();
   const std::vector<double> u = space.to_unit(x);
   const std::size_t n = u.size();
-  std::vector<Point> points{space.from_unit(u)};
+  // The centre is x itself, not from_unit(to_unit(x)): that round trip can change the last
+  // bits (a log-scaled parameter), and then the point an optimizer has just evaluated would
+  // be run again as a new one (on the twin: batches of 1 + 2n after a trial point, checked).
+  std::vector<Point> points{space.clip(x)};
   std::vector<double> width(n);
   for (std::size_t i = 0; i < n; ++i) {
     std::vector<double> up = u, down = u;

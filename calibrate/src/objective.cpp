@@ -1,6 +1,7 @@
 // Cached, batched, budgeted evaluation of residuals (objective.hpp).
 #include "demcal/cal/objective.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <exception>
 #include <mutex>
@@ -46,6 +47,17 @@ void Objective::consider_best(const Evaluation& e) {
     best_ = e;
     has_best_ = true;
   }
+}
+
+void Objective::set_fidelity(const std::string& fidelity) {
+  options_.fidelity = fidelity;
+  has_best_ = false;
+  // In index order, so that ties go as they went when the evaluations were made.
+  std::vector<const Evaluation*> cached;
+  for (const auto& [key, e] : cache_) cached.push_back(&e);
+  std::sort(cached.begin(), cached.end(),
+            [](const Evaluation* a, const Evaluation* b) { return a->index < b->index; });
+  for (const Evaluation* e : cached) consider_best(*e);
 }
 
 void Objective::prefill(const std::vector<Evaluation>& evaluations) {

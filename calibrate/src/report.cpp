@@ -76,6 +76,24 @@ std::string summary_yaml(const CalibrationResult& r, const Objective& obj,
     warning += ch;
   }
   o << "fidelity_warning: \"" << warning << "\"\n";
+  const RefineResult& rf = r.refine;
+  if (!rf.fidelity.empty()) {
+    o << "refine:\n  fidelity: " << rf.fidelity << "\n  ok: " << (rf.ok ? "true" : "false")
+      << "\n  evaluations: " << rf.evaluations << "\n  message: \"" << rf.message << "\"\n";
+    if (rf.ok) {
+      o << "  start_objective: " << num(rf.start.objective)
+        << "\n  objective: " << num(rf.best.objective) << "\n  parameters:\n";
+      for (const auto& p : rf.parameters)
+        o << "    - {name: " << p.name << ", value: " << num(p.value, "%.10g")
+          << ", std_error: " << num(p.std_error) << "}\n";
+      o << "  envelope: {phi_start: " << num(rf.start.macro.phi) << ", c_start: "
+        << num(rf.start.macro.c) << ", phi: " << num(rf.best.macro.phi)
+        << ", c: " << num(rf.best.macro.c) << "}\n  q_f: [";
+      for (std::size_t j = 0; j < rf.best.macro.tests.size(); ++j)
+        o << (j ? ", " : "") << num(rf.best.macro.tests[j].q_f);
+      o << "]\n";
+    }
+  }
   o << "stages:\n";
   for (const auto& s : r.stages)
     o << "  - {method: " << s.method << ", points: " << s.points
@@ -140,6 +158,39 @@ std::string report_markdown(const CalibrationResult& r, const Objective& obj,
   o << "\nSum of squared normalised residuals " << num(r.chi2) << " over " << r.dof
     << " degrees of freedom.\n";
   if (!r.fidelity_warning.empty()) o << "\n**Fidelity warning:** " << r.fidelity_warning << "\n";
+  const RefineResult& rf = r.refine;
+  if (!rf.fidelity.empty()) {
+    o << "\n## Refined at " << rf.fidelity << "\n\n";
+    o << "The fit above, corrected on the residuals at `" << rf.fidelity
+      << "` by Gauss-Newton steps with its own Jacobian (" << rf.evaluations
+      << " evaluations there; " << rf.message << ").\n\n";
+    if (rf.ok) {
+      o << "| parameter | value | std. error (the fit's Jacobian) |\n|---|---|---|\n";
+      for (std::size_t i = 0; i < rf.parameters.size(); ++i) {
+        const io::Dim dim = obj.space()[i].dim;
+        o << "| " << rf.parameters[i].name << " | " << quantity(rf.parameters[i].value, dim)
+          << " | " << quantity(rf.parameters[i].std_error, dim) << " |\n";
+      }
+      o << "\n| | the fit, at " << rf.fidelity << " | refined | target |\n|---|---|---|---|\n";
+      o << "| phi | " << num(rf.start.macro.phi * kDeg, "%.2f") << " deg | "
+        << num(rf.best.macro.phi * kDeg, "%.2f") << " deg | "
+        << (t.phi ? num(t.phi->value * kDeg, "%.2f") + " deg" : "-") << " |\n";
+      o << "| c | " << quantity(rf.start.macro.c, io::Dim::Pressure) << " | "
+        << quantity(rf.best.macro.c, io::Dim::Pressure) << " | "
+        << (t.c ? quantity(t.c->value, io::Dim::Pressure) : "-") << " |\n";
+      o << "| objective | " << num(rf.start.objective) << " | " << num(rf.best.objective)
+        << " | |\n";
+      for (std::size_t j = 0; j < t.tests.size() && j < rf.best.macro.tests.size(); ++j)
+        o << "| q_f at " << quantity(t.tests[j].sigma_3, io::Dim::Pressure) << " | "
+          << quantity(j < rf.start.macro.tests.size() ? rf.start.macro.tests[j].q_f : kNaN,
+                      io::Dim::Pressure)
+          << " | " << quantity(rf.best.macro.tests[j].q_f, io::Dim::Pressure) << " | "
+          << (t.tests[j].q_f ? quantity(t.tests[j].q_f->value, io::Dim::Pressure) : "-")
+          << " |\n";
+    } else {
+      o << rf.message << "\n";
+    }
+  }
   if (r.spread.seeds.size() > 1)
     o << "\nSeed-to-seed spread of the fitted point over " << r.spread.seeds.size()
       << " seeds: phi sd " << num(r.spread.phi_sd * kDeg, "%.3f") << " deg, c sd "

@@ -81,6 +81,43 @@ TEST(TwinExperiment, GlobalStageThenBobyqa) {
 // centre being cached). So after the Jacobian at the start, every batch the model sees holds 1
 // or 2n new points. Ceres' projected line search on bounded problems (disabled in the Ceres
 // stage) asked for the gradient at each trial step: a batch of 2n + 1 every time.
+// The refine stage against a known truth: the fake model at "calib" carries a systematic
+// phi error of -1.5 deg (a stand-in for a reduced level's bias), at "standard" none, and the
+// target is the truth at "standard". The fit at calib then lands off the truth (mu too high,
+// to make up the missing phi); refined at standard with the fit's Jacobian, it must come back
+// to the truth within 1 %, in fewer evaluations than its 3 steps allow plus one, none of them
+// counted against the budget. Reference: the truth the target was made from.
+TEST(TwinExperiment, RefineAtALargerLevelRemovesTheSmallerLevelsBias) {
+  CalibrationConfig c = twin_config("ceres", "none", 80);
+  c.fidelity = "calib";
+  ObjectiveOptions o = twin_options(80);
+  o.fidelity = "calib";
+  auto fake = std::make_shared<FakeModel>(
+      FakeModelOptions{.noise = 0.0, .failure = {}, .delay_seconds = 0.0,
+                       .phi_bias_deg = {{"calib", -1.5}}});
+  Objective obj(c.space, test::twin_target(), {}, as_batch_model(fake), o);
+  const CalibrationResult fit = run_calibration(obj, c);
+  ASSERT_TRUE(fit.ok);
+  const Point t = test::truth();
+  EXPECT_GT(fit.best.x[0] / t[0], 1.03) << "the bias should move the fit's mu off the truth";
+  const long asked = obj.points_asked();
+  Jacobian jac = unit_jacobian(obj, fit.best.x, c.optimizer.fd_step, "uncertainty", false);
+  const RefineResult r = run_refine_stage(obj, fit.best.x, jac, "standard", 3);
+  ASSERT_TRUE(r.ok) << r.message;
+  EXPECT_EQ(r.best.fidelity, "standard");
+  EXPECT_LT(r.best.objective, 1e-3 * r.start.objective) << r.message;
+  for (std::size_t i = 0; i < t.size(); ++i)
+    EXPECT_NEAR(r.best.x[i] / t[i], 1.0, 0.01) << "parameter " << i << ", " << r.message;
+  EXPECT_LE(r.evaluations, 4);
+  EXPECT_EQ(obj.points_asked(), asked);
+  // The same through the config: run_calibration refines when refine_fidelity is set.
+  c.refine_fidelity = "standard";
+  Objective obj2(c.space, test::twin_target(), {}, as_batch_model(fake), o);
+  const CalibrationResult both = run_calibration(obj2, c);
+  ASSERT_TRUE(both.refine.ok);
+  EXPECT_EQ(both.refine.best.x, r.best.x);
+}
+
 TEST(TwinExperiment, CeresTrialStepsCostOneEvaluationEach) {
   const CalibrationConfig c = twin_config("ceres", "none", 200);
   const BatchModel inner = fake_model(0.002);

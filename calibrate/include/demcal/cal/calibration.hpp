@@ -26,6 +26,17 @@ struct SeedSpread {
   double phi_sd = kNaN, c_sd = kNaN;
 };
 
+// The refine stage's outcome: the fit corrected at a larger level (run_refine_stage).
+struct RefineResult {
+  std::string fidelity;  // empty: no refine stage
+  bool ok = false;       // its start point ran there
+  Evaluation start;      // the fit, evaluated at the larger level
+  Evaluation best;       // the best point there
+  std::vector<ParameterEstimate> parameters;  // at best; std. errors from the fit's Jacobian
+  int evaluations = 0;
+  std::string message;
+};
+
 struct CalibrationResult {
   bool ok = false;  // at least one evaluation succeeded
   Evaluation best;
@@ -40,10 +51,20 @@ struct CalibrationResult {
   // Set by the caller (best_point_fidelity_warning): the fit lies outside the range its
   // fidelity level was checked over; written into summary.yaml and report.md.
   std::string fidelity_warning;
+  RefineResult refine;
 };
 
 // Runs the strategy of `config.optimizer` on `objective` (which carries the budget).
 CalibrationResult run_calibration(Objective& objective, const CalibrationConfig& config);
+
+// The refine stage: the fit `x` (its unit Jacobian `jac` from the fit's level) corrected on
+// the residuals at `fidelity`. From x, each iteration takes the Gauss-Newton step of the fit's
+// Jacobian on the residuals there (the space-mapping idea: the smaller level's sensitivities,
+// the larger level's values), clipped to the bounds, and keeps it if the objective there
+// fell; a step that did not is halved once, then the stage stops. At most `iterations` steps;
+// none of the points counts against the budget. Leaves the objective at `fidelity`.
+RefineResult run_refine_stage(Objective& objective, const Point& x, const Jacobian& jac,
+                              const std::string& fidelity, int iterations);
 
 // Parameter estimates at x from a Jacobian (unit coordinates) of normalised residuals.
 std::vector<ParameterEstimate> estimate_uncertainty(const ParameterSpace& space, const Point& x,

@@ -46,6 +46,10 @@ struct CalibrationConfig {
   double penalty = 1e3;
   long max_evaluations = 100;
   double max_wall_seconds = 3600;
+  // The refine stage (calibration.hpp, run_refine_stage): after the fit, Gauss-Newton steps
+  // with the fit's Jacobian on the residuals at this larger level; empty: none.
+  std::string refine_fidelity;
+  int refine_iterations = 3;
   std::string source_yaml;
 };
 

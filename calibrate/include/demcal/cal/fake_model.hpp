@@ -6,6 +6,7 @@
 
 #include <atomic>
 #include <functional>
+#include <map>
 #include <memory>
 
 #include "demcal/cal/macro_model.hpp"
@@ -31,6 +32,9 @@ struct FakeModelOptions {
   // Wall time each parameter set takes, as a DEM run would: gives the kill-and-resume test
   // moments inside the run to kill it at. The results do not depend on it.
   double delay_seconds = 0.0;
+  // A systematic error per fidelity level, added to phi (deg): a stand-in for a reduced
+  // level's bias, for the refine stage's twin experiment. Not carried by executor jobs.
+  std::map<std::string, double> phi_bias_deg;
 };
 
 class FakeModel {

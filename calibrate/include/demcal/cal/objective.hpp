@@ -57,6 +57,10 @@ class Objective {
     observer_ = std::move(f);
   }
 
+  // Evaluates at another fidelity from now on (the refine stage): the cache keeps both, and
+  // best() becomes the best cached evaluation at the new fidelity and the objective's seed.
+  void set_fidelity(const std::string& fidelity);
+
   bool budget_exhausted() const;
   long points_asked() const { return points_asked_; }
   long model_evaluations() const { return model_evaluations_; }  // new ones, this process
