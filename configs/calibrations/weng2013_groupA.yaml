@@ -25,6 +25,12 @@ optimizer:
   max_iterations: 8
   function_tolerance: 1.0e-4
   parameter_tolerance: 1.0e-3
+# calib was checked against standard for ball friction 0.3-0.7 only, and group A fits mu near
+# 1, where calib is 4-6 % weak in q_f (reports/fidelity/levels/README.md, section 8): the fit
+# is corrected at standard (session 25; about 1.5 min a step on two cores).
+refine:
+  fidelity: standard
+  iterations: 6
 penalty: 1000
 budget:
   evaluations: 120

@@ -123,10 +123,10 @@ TEST(Guards, EnergyGuardStaysSilentBelowTheLeapfrogLimit) {
   EXPECT_NO_THROW(w.step(20000));
 }
 
-// A servo wall whose speed cap (1 um/s) cannot close a 5 cm gap to the ball in 500 steps.
-TEST(Guards, ServoThatDoesNotConvergeNamesTheWallAndTarget) {
+// A servo wall whose speed cap (1 um/s) cannot close a 5 cm gap to the ball, allowed
+// max_steps_off steps off its target.
+World stuck_servo(long max_steps_off) {
   World w;
-  w.stage = "servo test";
   w.settings.fixed_dt = 1e-5;
   w.planes.push_back(floor_plane(1e5));
   w.planes[0].area = 1e-2;
@@ -134,8 +134,15 @@ TEST(Guards, ServoThatDoesNotConvergeNamesTheWallAndTarget) {
   s.enabled = true;
   s.target_stress = 1e5;
   s.max_speed = 1e-6;
-  s.max_steps_off = 500;
+  s.max_steps_off = max_steps_off;
   w.bodies.add_sphere({0, 0, 0.055}, 0.005, 2150.0);
+  return w;
+}
+
+// The servo above, 500 steps allowed.
+TEST(Guards, ServoThatDoesNotConvergeNamesTheWallAndTarget) {
+  World w = stuck_servo(500);
+  w.stage = "servo test";
   const DemError e = run_until_error(w, 2000);
   EXPECT_EQ(e.kind(), DemError::Kind::Servo);
   const std::string m = e.what();
@@ -157,16 +164,7 @@ TEST(Guards, StopTheRunAtTheSameStepOnTwoThreads) {
   const std::vector<Scene> scenes{
       {"servo",
        [] {
-         World w;
-         w.settings.fixed_dt = 1e-5;
-         w.planes.push_back(floor_plane(1e5));
-         w.planes[0].area = 1e-2;
-         Servo& s = w.planes[0].servo;
-         s.enabled = true;
-         s.target_stress = 1e5;
-         s.max_speed = 1e-6;
-         s.max_steps_off = 450;  // stops at step 451, between two check steps
-         w.bodies.add_sphere({0, 0, 0.055}, 0.005, 2150.0);
+         World w = stuck_servo(450);  // stops at step 451, between two check steps
          // A contact whose shear grows at every contact pass: one ball held, one driven
          // past it (the strain energy compared below reads that shear).
          w.ball_law.effective_modulus = 1e8;
