@@ -34,4 +34,4 @@ refine:
 penalty: 1000
 budget:
   evaluations: 120
-  wall_time: 12 min
+  wall_time: 25 min   # the refine stage at standard takes most of it
