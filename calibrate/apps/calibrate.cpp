@@ -170,12 +170,14 @@ int run(int argc, char** argv, ens::Executor& executor) {
     config.optimizer.global_stage = "none";
   }
   if (args.count("--model")) config.model = choose("--model", args["--model"], {"dem", "fake"});
-  if (args.count("--refine-at")) {
+  if (args.count("--refine-at"))
     config.refine_fidelity = choose("--refine-at", args["--refine-at"], exp::fidelity_names());
-    if (config.refine_fidelity == config.fidelity)
-      throw UsageError("--refine-at " + config.refine_fidelity +
-                       " must differ from the calibration's fidelity (" + config.fidelity + ")");
-  }
+  if (!config.refine_fidelity.empty() &&
+      !cal::larger_level(config.refine_fidelity, config.fidelity))
+    throw UsageError("the refine level " + config.refine_fidelity +
+                     " (--refine-at or the config's refine.fidelity) must be larger than the "
+                     "calibration's fidelity " + config.fidelity + " (levels from small to " +
+                     "large: " + join_names(exp::fidelity_names()) + ")");
 
   const cal::Target target = cal::load_target_file(cal::resolve_target(config.target, root));
   const std::string out =

@@ -7,6 +7,7 @@
 #include "demcal/cal/residuals.hpp"
 #include "demcal/exp/triaxial_jobs.hpp"
 #include "demcal/exp/triaxial_output.hpp"
+#include "demcal/io/units.hpp"
 
 namespace demcal::cal {
 
@@ -35,12 +36,14 @@ std::string best_point_fidelity_warning(const CalibrationConfig& config,
   if (result.refine.ok)
     return warning + " This calibration refined its fit at `" + result.refine.fidelity +
            "`: see that result.";
-  // The check at `standard`, as a command: the fitted point's overrides but its level.
-  std::string command = "triaxial --scene " + config.scene_file + " --fidelity standard";
+  // The check at `standard`, as a command: the fitted point's overrides but its level, at the
+  // target's pressures.
+  std::string command = "triaxial --scene '" + config.scene_file + "' --fidelity standard";
+  for (const TestRequest& req : test_requests(objective.target(), config.weights))
+    command += " --confining '" + io::format_quantity(req.sigma_3, io::Dim::Pressure) + "'";
   for (const auto& [path, value] : overrides)
     if (path != "specimen.fidelity") command += " --set '" + path + "=" + value + "'";
-  return warning + " That command here (every target pressure, 1-2 min each on one core): `" +
-         command + "`";
+  return warning + " That command here (1-2 min a pressure on one core): `" + command + "`";
 }
 
 std::string write_best_point_run(const std::string& dir, const CalibrationConfig& config,

@@ -62,6 +62,10 @@ RefineResult run_refine_stage(Objective& objective, const Point& x, const Jacobi
     ++out.evaluations;
     return objective.evaluate_batch_uncounted({p}, "refine").front();
   };
+  if (objective.seconds_left() <= 0) {
+    out.message = "not run: the wall-time budget was spent by the fit";
+    return out;
+  }
   out.start = run(x);
   if (!out.start.ok) {
     out.message = "the fit failed at " + fidelity + ": " + out.start.failure;
@@ -73,21 +77,14 @@ RefineResult run_refine_stage(Objective& objective, const Point& x, const Jacobi
   for (std::size_t r = 0; r < jac.rows; ++r)
     for (std::size_t i = 0; i < n; ++i) J(r, i) = jac.J[r * n + i];
   const Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> solver(J);
-  out.message = "stopped after " + std::to_string(iterations) + " steps";
+  int steps = 0;  // steps kept
+  out.message = "stopped after " + std::to_string(iterations) + " steps (its limit)";
   for (int it = 0; it < iterations; ++it) {
-    if (objective.seconds_left() <= 0) {
-      out.message = "stopped by the wall-time budget";
-      break;
-    }
     Eigen::VectorXd r(out.best.residuals.size());
     for (std::size_t k = 0; k < out.best.residuals.size(); ++k) r(k) = out.best.residuals[k];
-    if (static_cast<std::size_t>(r.size()) != jac.rows) {
-      out.message = "the residuals at " + fidelity + " do not match the Jacobian's";
-      break;
-    }
     const Eigen::VectorXd du = -solver.solve(r);
     const std::vector<double> u0 = space.to_unit(out.best.x);
-    bool better = false, converged = false;
+    std::string why;  // why the stage stops here; empty: the step was kept
     for (double scale : {1.0, 0.5}) {
       std::vector<double> u(n);
       double moved = 0;
@@ -95,26 +92,29 @@ RefineResult run_refine_stage(Objective& objective, const Point& x, const Jacobi
         u[i] = std::clamp(u0[i] + scale * du(static_cast<Eigen::Index>(i)), 0.0, 1.0);
         moved = std::max(moved, std::abs(u[i] - u0[i]));
       }
-      if (moved < 1e-4) {  // nothing left to correct (in unit coordinates)
-        converged = true;
+      if (moved < 1e-4) {  // in unit coordinates
+        why = "the next step was below 1e-4 of the bounds' width (converged, or held there by "
+              "a bound)";
+        break;
+      }
+      if (objective.seconds_left() <= 0) {
+        why = "the wall-time budget was spent";
         break;
       }
       const Evaluation e = run(space.from_unit(u));
       if (e.ok && e.objective < out.best.objective) {
         out.best = e;
-        better = true;
+        why.clear();
         break;
       }
+      why = e.ok ? "the next step, and its half, did not lower the objective there"
+                 : "the next step failed there: " + e.failure;
     }
-    if (converged) {
-      out.message = "converged after " + std::to_string(it) + " steps";
+    if (!why.empty()) {
+      out.message = "stopped after " + std::to_string(steps) + " steps: " + why;
       break;
     }
-    if (!better) {
-      out.message = "stopped after " + std::to_string(it) + " steps: the next did not lower the "
-                    "objective at " + fidelity;
-      break;
-    }
+    ++steps;
   }
   int rank = 0;
   out.parameters = estimate_uncertainty(space, out.best.x, jac, &rank);

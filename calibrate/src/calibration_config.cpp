@@ -1,6 +1,7 @@
 // Parsing and validation of calibration configs (calibration_config.hpp).
 #include "demcal/cal/calibration_config.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
@@ -111,6 +112,12 @@ void check_scene_at_bounds(const CalibrationConfig& c, const std::vector<io::Con
 
 }  // namespace
 
+bool larger_level(const std::string& a, const std::string& b) {
+  const std::vector<std::string> names = exp::fidelity_names();
+  const auto at = [&](const std::string& x) { return std::find(names.begin(), names.end(), x); };
+  return at(a) != names.end() && at(b) != names.end() && at(a) > at(b);
+}
+
 CalibrationConfig parse_calibration_config(const YAML::Node& document,
                                            const std::string& source_name,
                                            const std::string& config_root) {
@@ -217,10 +224,11 @@ CalibrationConfig parse_calibration_config(const YAML::Node& document,
     c.refine_fidelity = r->choice_or("fidelity", exp::fidelity_names(), "standard");
     c.refine_iterations =
         static_cast<int>(r->integer_or("iterations", c.refine_iterations, io::Range::closed(1, 10)));
-    if (c.refine_fidelity == c.fidelity)
-      diag.error(r->path_of("fidelity"), "must differ from the calibration's fidelity (" +
-                                             c.fidelity + "): the refine stage corrects a fit "
-                                             "made at a smaller level");
+    if (!larger_level(c.refine_fidelity, c.fidelity))
+      diag.error(r->path_of("fidelity"), "must be a larger level than the calibration's "
+                                             "fidelity " + c.fidelity + ", got " +
+                                             c.refine_fidelity + ": the refine stage corrects a "
+                                             "fit made at a smaller level");
   }
   c.penalty = root.number_or("penalty", c.penalty, io::Range::positive());
   if (auto b = root.optional_child("budget")) {

@@ -19,6 +19,26 @@ std::string num(double v, const char* fmt = "%.6g") {
   return buf;
 }
 
+// A YAML double-quoted scalar of free text (a warning, a failure message).
+std::string quoted(const std::string& text) {
+  std::string out = "\"";
+  for (const char ch : text) {
+    if (ch == '"' || ch == '\\') {
+      out += '\\';
+      out += ch;
+    } else if (ch == '\n') {
+      out += "\\n";
+    } else if (ch == '\t') {
+      out += "\\t";
+    } else if (static_cast<unsigned char>(ch) < 0x20) {
+      out += ' ';
+    } else {
+      out += ch;
+    }
+  }
+  return out + "\"";
+}
+
 std::string quantity(double v, io::Dim dim) {
   return std::isfinite(v) ? io::format_quantity(v, dim) : "n/a";
 }
@@ -70,16 +90,11 @@ std::string summary_yaml(const CalibrationResult& r, const Objective& obj,
   o << "seed_spread:\n  seeds: [";
   for (std::size_t k = 0; k < r.spread.seeds.size(); ++k) o << (k ? ", " : "") << r.spread.seeds[k];
   o << "]\n  phi_sd: " << num(r.spread.phi_sd) << "\n  c_sd: " << num(r.spread.c_sd) << "\n";
-  std::string warning;  // a YAML double-quoted scalar
-  for (const char ch : r.fidelity_warning) {
-    if (ch == '"' || ch == '\\') warning += '\\';
-    warning += ch;
-  }
-  o << "fidelity_warning: \"" << warning << "\"\n";
+  o << "fidelity_warning: " << quoted(r.fidelity_warning) << "\n";
   const RefineResult& rf = r.refine;
   if (!rf.fidelity.empty()) {
     o << "refine:\n  fidelity: " << rf.fidelity << "\n  ok: " << (rf.ok ? "true" : "false")
-      << "\n  evaluations: " << rf.evaluations << "\n  message: \"" << rf.message << "\"\n";
+      << "\n  evaluations: " << rf.evaluations << "\n  message: " << quoted(rf.message) << "\n";
     if (rf.ok) {
       o << "  start_objective: " << num(rf.start.objective)
         << "\n  objective: " << num(rf.best.objective) << "\n  parameters:\n";
@@ -187,8 +202,6 @@ std::string report_markdown(const CalibrationResult& r, const Objective& obj,
           << " | " << quantity(rf.best.macro.tests[j].q_f, io::Dim::Pressure) << " | "
           << (t.tests[j].q_f ? quantity(t.tests[j].q_f->value, io::Dim::Pressure) : "-")
           << " |\n";
-    } else {
-      o << rf.message << "\n";
     }
   }
   if (r.spread.seeds.size() > 1)

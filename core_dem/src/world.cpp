@@ -27,7 +27,7 @@ namespace demcal::dem {
 
 namespace {
 
-constexpr std::size_t kBlock = 1024;  // bodies per fixed reduction block
+constexpr std::size_t kBlock = 1024;  // bodies (or slots: energies()) per fixed reduction block
 
 double component(const Vec3& p, int axis) { return axis == 0 ? p.x : axis == 1 ? p.y : p.z; }
 

@@ -39,8 +39,8 @@ const std::vector<Fidelity>& levels() {
        .solid_fraction_scale = 0.82, .bond_gap_scale = 1.5, .wall_friction_scale = 0.8,
        .checked_friction_min = 0.3, .checked_friction_max = 0.7,
        .checked_note =
-           "at ball friction 0.3-0.68 calib's phi was within 0.51 deg and its c within 8 kPa of "
-           "standard's; at 0.99 it was 4-6 % weak in q_f, 1.2 deg low in phi on group A's scene "
+           "at the points checked there (ball friction 0.3, 0.5, 0.65 and 0.68) calib's phi "
+           "was within 0.51 deg and its c within 8.1 kPa of standard's; at 0.99 it was 4-6 % weak in q_f, 1.2 deg low in phi on group A's scene "
            "and 20 kPa low in c on group B's (reports/fidelity/levels/README.md, sections 7 "
            "and 8)"},  // ~ 1,000 balls
       {"fast", 0.12, 0.24, 10e-3, 24e-3, 3e-3, 0.82},     // ~ 1,700 balls

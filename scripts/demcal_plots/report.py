@@ -318,6 +318,33 @@ def calibration_page(run_dir, out_dir, target=None):
         page.figure(figures.save(fig, os.path.join(out_dir, "envelope")),
                     "failure envelope of the best point (its fitted phi, c as a DP line) and the "
                     "target's")
+    rf = s.get("refine") or {}
+    if rf.get("fidelity"):
+        page.heading(f"Refined at {rf['fidelity']}", 2)
+        page.para(f"The fit above, corrected on the residuals at {rf['fidelity']} by "
+                  f"Gauss-Newton steps with its own Jacobian: {rf.get('evaluations')} "
+                  f"evaluations there; {rf.get('message', '')}.")
+        if rf.get("ok"):
+            scale = {p["name"]: (p["scale"], p["unit"]) for p in params}
+            page.table(["parameter", "refined", "std. error (the fit's Jacobian)"],
+                       [[p["name"] + (f" ({scale[p['name']][1]})" if scale.get(p["name"], (1, ""))[1]
+                                      else ""),
+                         fmt(p["value"], ".4g", scale.get(p["name"], (1.0, ""))[0]),
+                         fmt(p.get("std_error"), ".3g", scale.get(p["name"], (1.0, ""))[0])]
+                        for p in rf.get("parameters", [])])
+            e = rf.get("envelope", {})
+            rows = [["phi (deg)", fmt(e.get("phi_start"), ".2f", figures.DEG),
+                     fmt(e.get("phi"), ".2f", figures.DEG),
+                     fmt(env.get("phi", {}).get("target"), ".2f", figures.DEG)],
+                    ["c (MPa)", fmt(e.get("c_start"), ".4f", MPA), fmt(e.get("c"), ".4f", MPA),
+                     fmt(env.get("c", {}).get("target"), ".4f", MPA)],
+                    ["objective", fmt(rf.get("start_objective"), ".4g"),
+                     fmt(rf.get("objective"), ".4g"), ""]]
+            for t, q in zip(s.get("tests", []), rf.get("q_f", [])):
+                rows.append([f"q_f at {fmt(t['sigma_3'], '.2f', MPA)} MPa (MPa)", "",
+                             fmt(q, ".3f", MPA), fmt((t.get("q_f") or {}).get("target"), ".3f",
+                                                     MPA)])
+            page.table(["", f"the fit, at {rf['fidelity']}", "refined", "target"], rows)
     page.heading("Objective and parameters against evaluation", 2)
     fig = figures.calibration_history(cal["evaluations"], params, cap)
     page.figure(figures.save(fig, os.path.join(out_dir, "history")),

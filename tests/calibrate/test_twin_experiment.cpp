@@ -76,16 +76,11 @@ TEST(TwinExperiment, GlobalStageThenBobyqa) {
   expect_recovered(calibrate("bobyqa", "crs2", 0.0, 300), 0.05, "crs2+bobyqa");
 }
 
-// Reference: the trust-region method's own accounting. A trial step needs the objective at
-// one point; only an accepted step needs the Jacobian there (its 2n perturbed points, the
-// centre being cached). So after the Jacobian at the start, every batch the model sees holds 1
-// or 2n new points. Ceres' projected line search on bounded problems (disabled in the Ceres
-// stage) asked for the gradient at each trial step: a batch of 2n + 1 every time.
 // The refine stage against a known truth: the fake model at "calib" carries a systematic
 // phi error of -1.5 deg (a stand-in for a reduced level's bias), at "standard" none, and the
 // target is the truth at "standard". The fit at calib then lands off the truth (mu too high,
 // to make up the missing phi); refined at standard with the fit's Jacobian, it must come back
-// to the truth within 1 %, in fewer evaluations than its 3 steps allow plus one, none of them
+// to the truth within 1 %, in at most 4 evaluations (the start and one a step), none of them
 // counted against the budget. Reference: the truth the target was made from.
 TEST(TwinExperiment, RefineAtALargerLevelRemovesTheSmallerLevelsBias) {
   CalibrationConfig c = twin_config("ceres", "none", 80);
@@ -118,6 +113,11 @@ TEST(TwinExperiment, RefineAtALargerLevelRemovesTheSmallerLevelsBias) {
   EXPECT_EQ(both.refine.best.x, r.best.x);
 }
 
+// Reference: the trust-region method's own accounting. A trial step needs the objective at
+// one point; only an accepted step needs the Jacobian there (its 2n perturbed points, the
+// centre being cached). So after the Jacobian at the start, every batch the model sees holds 1
+// or 2n new points. Ceres' projected line search on bounded problems (disabled in the Ceres
+// stage) asked for the gradient at each trial step: a batch of 2n + 1 every time.
 TEST(TwinExperiment, CeresTrialStepsCostOneEvaluationEach) {
   const CalibrationConfig c = twin_config("ceres", "none", 200);
   const BatchModel inner = fake_model(0.002);

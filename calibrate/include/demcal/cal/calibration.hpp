@@ -61,8 +61,10 @@ CalibrationResult run_calibration(Objective& objective, const CalibrationConfig&
 // the residuals at `fidelity`. From x, each iteration takes the Gauss-Newton step of the fit's
 // Jacobian on the residuals there (the space-mapping idea: the smaller level's sensitivities,
 // the larger level's values), clipped to the bounds, and keeps it if the objective there
-// fell; a step that did not is halved once, then the stage stops. At most `iterations` steps;
-// none of the points counts against the budget. Leaves the objective at `fidelity`.
+// fell; a step that did not (or failed there) is halved once, then the stage stops. At most
+// `iterations` steps, so at most 1 + 2 * iterations evaluations; none counts against the
+// evaluation budget, but the stage runs none past the wall-time budget. Leaves the objective
+// at `fidelity`.
 RefineResult run_refine_stage(Objective& objective, const Point& x, const Jacobian& jac,
                               const std::string& fidelity, int iterations);
 

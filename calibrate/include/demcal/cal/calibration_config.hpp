@@ -53,6 +53,9 @@ struct CalibrationConfig {
   std::string source_yaml;
 };
 
+// Whether fidelity level a is larger than b (exp::fidelity_names() runs from small to large).
+bool larger_level(const std::string& a, const std::string& b);
+
 // Parses a config document. Relative scene paths are taken against `config_root` (configs/).
 // When the scene file exists, every parameter path is checked to name a scalar in it.
 CalibrationConfig parse_calibration_config(const YAML::Node& document,
