@@ -8,7 +8,11 @@ function(demcal_add_test)
   if(NOT T_LABELS)
     set(T_LABELS unit)
   endif()
-  gtest_discover_tests(${T_NAME} PROPERTIES LABELS "${T_LABELS}" DISCOVERY_TIMEOUT 60)
+  # Passive OpenMP waits: ctest -j2 runs two tests at once, and two multi-thread tests side by
+  # side on 2 cores with libgomp's spinning waits each took 90-96 s instead of under 2 s
+  # (Assembly.BitwiseIdentical*, session 25's clean-clone CI).
+  gtest_discover_tests(${T_NAME} PROPERTIES LABELS "${T_LABELS}" ENVIRONMENT OMP_WAIT_POLICY=passive
+                       DISCOVERY_TIMEOUT 60)
 endfunction()
 
 # The MPI tests run 2 ranks on whatever cores there are (--oversubscribe), also as root in
