@@ -206,7 +206,9 @@ TEST(Guards, StopTheRunAtTheSameStepOnTwoThreads) {
     EXPECT_EQ(ea.kind(), eb.kind());
     EXPECT_EQ(std::string(ea.what()), std::string(eb.what()));
     EXPECT_EQ(a.step_count(), b.step_count());
-    if (std::string(sc.name) == "servo") EXPECT_EQ(a.step_count(), 451);
+    if (std::string(sc.name) == "servo") {
+      EXPECT_EQ(a.step_count(), 451);
+    }
     const std::size_t n = a.bodies.size();
     ASSERT_EQ(n, b.bodies.size());
     EXPECT_EQ(std::memcmp(a.bodies.pos.data(), b.bodies.pos.data(), sizeof(Vec3) * n), 0);

@@ -34,7 +34,7 @@ struct FakeModelOptions {
   double delay_seconds = 0.0;
   // A systematic error per fidelity level, added to phi (deg): a stand-in for a reduced
   // level's bias, for the refine stage's twin experiment. Not carried by executor jobs.
-  std::map<std::string, double> phi_bias_deg;
+  std::map<std::string, double> phi_bias_deg = {};
 };
 
 class FakeModel {
