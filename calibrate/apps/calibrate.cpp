@@ -52,7 +52,7 @@ const char* kUsage =
     "  Rerun the same command with the same --out to resume: finished evaluations are reused.\n"
     "  --refine-at LEVEL: after the fit, correct it at a larger level (standard, say) by up to\n"
     "  3 Gauss-Newton steps with the fit's Jacobian on that level's residuals (the config's\n"
-    "  `refine:`); each step is one triaxial set at LEVEL.\n"
+    "  `refine:` sets the steps); one triaxial set at LEVEL to start, one or two a step.\n"
     "  --no-report: skip the rerun of the fitted point with cycles (<out>/best) and the plotted\n"
     "  report (<out>/report/index.html, report.md); `report <out>` makes it later.\n"
     "  Exit codes: 0 ok, 1 no evaluation succeeded, 2 bad input, 3 an output cannot be written,\n"
