@@ -126,7 +126,12 @@ CalibrationResult run_calibration(Objective& objective, const CalibrationConfig&
   const OptimizerOptions& opt = config.optimizer;
   const long seed = config.seeds.front();
   Point x = objective.space().start();
-  objective.evaluate(x, "start");
+  // The start as the stages first ask for it, through the unit cube: the round trip can change
+  // the last bits of a log-scaled parameter, and the objective is chaotic in them, so the
+  // config's own bits would be one more evaluation (two at the start of every fit until
+  // session 26).
+  const ParameterSpace& space = objective.space();
+  objective.evaluate(space.from_unit(space.to_unit(x)), "start");
 
   if (opt.global_stage != "none" && !objective.budget_exhausted()) {
     result.stages.push_back(

@@ -217,6 +217,8 @@ CalibrationConfig parse_calibration_config(const YAML::Node& document,
         o->number_or("function_tolerance", opt.function_tolerance, io::Range::positive());
     opt.parameter_tolerance =
         o->number_or("parameter_tolerance", opt.parameter_tolerance, io::Range::positive());
+    opt.predicted_tolerance =
+        o->number_or("predicted_tolerance", opt.predicted_tolerance, io::Range::closed(0, 1));
     opt.xtol = o->number_or("xtol", opt.xtol, io::Range::positive());
     opt.initial_step = o->number_or("initial_step", opt.initial_step, io::Range::closed(1e-6, 1));
   }

@@ -2,6 +2,9 @@
 // point plus perturbed points), bounds on the unit cube, and a budget callback.
 #include <ceres/ceres.h>
 
+#include <cstdio>
+#include <string>
+
 #include "demcal/cal/optimizer_stage.hpp"
 
 namespace demcal::cal {
@@ -37,16 +40,45 @@ class BatchedCostFunction final : public ceres::CostFunction {
   double step_;
 };
 
-class BudgetCallback final : public ceres::IterationCallback {
+// Ends the solve past the budget, and at the objective's noise floor: when a step was
+// rejected although the local model had promised less than `predicted_tolerance` of the
+// objective. The DEM objective is chaotic in the parameters (calibrate/README.md), so near the
+// optimum the model's promise is far below the noise, every further trial step is rejected,
+// and Ceres shrinks its trust region through several more of them (measured, the main job
+// before session 26: five, each a triaxial set) before its own tolerances end it.
+class StopCallback final : public ceres::IterationCallback {
  public:
-  explicit BudgetCallback(const Objective& objective) : objective_(objective) {}
-  ceres::CallbackReturnType operator()(const ceres::IterationSummary&) override {
-    return objective_.budget_exhausted() ? ceres::SOLVER_TERMINATE_SUCCESSFULLY
-                                         : ceres::SOLVER_CONTINUE;
+  StopCallback(const Objective& objective, double predicted_tolerance)
+      : objective_(objective), tolerance_(predicted_tolerance) {}
+  ceres::CallbackReturnType operator()(const ceres::IterationSummary& it) override {
+    if (objective_.budget_exhausted()) return ceres::SOLVER_TERMINATE_SUCCESSFULLY;
+    if (it.step_is_successful) {
+      cost_ = it.cost;  // the cost at Ceres' current point (the start at iteration 0)
+      return ceres::SOLVER_CONTINUE;
+    }
+    // relative_decrease is the actual decrease over the model's, so the model's is their
+    // quotient. An invalid step (a failed evaluation) has no model comparison.
+    if (tolerance_ > 0 && it.step_is_valid && it.relative_decrease != 0 && cost_ > 0) {
+      const double predicted = it.cost_change / it.relative_decrease;
+      if (predicted >= 0 && predicted < tolerance_ * cost_) {
+        char buf[200];
+        std::snprintf(buf, sizeof buf,
+                      "stopped at the noise floor: a step the model promised %.3g %% of the "
+                      "objective changed it by %+.3g %%",
+                      100 * predicted / cost_, -100 * it.cost_change / cost_);
+        reason_ = buf;
+        return ceres::SOLVER_TERMINATE_SUCCESSFULLY;
+      }
+    }
+    return ceres::SOLVER_CONTINUE;
   }
+  const std::string& reason() const { return reason_; }
 
  private:
   const Objective& objective_;
+  double tolerance_;
+  double cost_ = 0;
+  std::string reason_;
 };
 
 }  // namespace
@@ -80,7 +112,7 @@ StageResult run_ceres_stage(Objective& objective, const Point& start,
   solver.logging_type = ceres::SILENT;
   solver.minimizer_progress_to_stdout = false;
   solver.num_threads = 1;  // the objective parallelises its batches itself
-  BudgetCallback callback(objective);
+  StopCallback callback(objective, options.predicted_tolerance);
   solver.callbacks.push_back(&callback);
   ceres::Solver::Summary summary;
   ceres::Solve(solver, &problem, &summary);
@@ -90,7 +122,8 @@ StageResult run_ceres_stage(Objective& objective, const Point& start,
   r.x = objective.space().from_unit(u);
   r.objective = 2 * summary.final_cost;  // Ceres' cost is half the sum of squares
   r.points = objective.points_asked() - asked_before;
-  r.message = summary.BriefReport() + "; " + summary.message;
+  r.message = summary.BriefReport() + "; " +
+              (callback.reason().empty() ? summary.message : callback.reason());
   return r;
 }
 

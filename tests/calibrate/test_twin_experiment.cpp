@@ -149,3 +149,64 @@ TEST(TwinExperiment, CeresTrialStepsCostOneEvaluationEach) {
   std::printf("ceres on the twin: %zu trial points, %zu Jacobians after the start's\n", single,
               jacobians);
 }
+
+// Ceres stops at the objective's noise floor (ceres_stage.cpp): a rejected step that the model
+// had promised under 1 % of the objective ends the solve. The twin target here has a misfit no
+// parameters remove (q_f at 0.8 MPa 10 % high, 5 uncertainties), as a measured target has, so
+// near the optimum the model promises little while the seed noise moves the objective more.
+// With the rule off (predicted_tolerance 0) Ceres tries more rejected steps and ends at the
+// same fit. Reference: the run with the rule off.
+TEST(TwinExperiment, CeresStopsAtTheNoiseFloor) {
+  Target target = test::twin_target();
+  target.tests[2].q_f->value *= 1.1;
+  const auto run = [&](double tolerance) {
+    CalibrationConfig c = twin_config("ceres", "none", 200);
+    c.optimizer.predicted_tolerance = tolerance;
+    Objective obj(c.space, target, {}, fake_model(0.002), twin_options(200));
+    return run_calibration(obj, c);
+  };
+  const CalibrationResult on = run(1e-2), off = run(0);
+  ASSERT_EQ(on.stages.size(), 1u);
+  ASSERT_EQ(off.stages.size(), 1u);
+  EXPECT_NE(on.stages[0].message.find("stopped at the noise floor"), std::string::npos)
+      << on.stages[0].message;
+  EXPECT_EQ(off.stages[0].message.find("noise floor"), std::string::npos) << off.stages[0].message;
+  EXPECT_LT(on.stages[0].points, off.stages[0].points)
+      << on.stages[0].message << " | " << off.stages[0].message;
+  EXPECT_NEAR(on.chi2 / off.chi2, 1.0, 0.01) << on.stages[0].message;
+  for (std::size_t i = 0; i < on.best.x.size(); ++i)
+    EXPECT_NEAR(on.best.x[i] / off.best.x[i], 1.0, 0.01) << on.parameters[i].name;
+  std::printf("noise floor stop: %ld points (objective %.5g), without it %ld (%.5g)\n",
+              on.stages[0].points, on.chi2, off.stages[0].points, off.chi2);
+}
+
+// The start is evaluated where the stages first ask for it (through the unit cube), so it is
+// one evaluation, not two that differ in their last bits. The main job's bond modulus (log
+// scale 0.05-5 MPa, start 0.35 MPa) is a start the round trip changes.
+TEST(TwinExperiment, TheStartIsOneEvaluation) {
+  CalibrationConfig c = twin_config("ceres", "none", 60);
+  std::vector<Parameter> p{
+      {"materials.ball_ball.friction", "mu", io::Dim::Dimensionless, 0.1, 1.0, 0.5, Scale::linear},
+      {"materials.ball_ball.bond.effective_modulus", "Eb", io::Dim::Pressure, 0.05e6, 5e6,
+       0.35e6, Scale::log}};
+  c.space = ParameterSpace(p);
+  const Point start = c.space.start();
+  ASSERT_NE(c.space.from_unit(c.space.to_unit(start))[1], start[1])
+      << "the round trip keeps this start's bits: the test would show nothing";
+  const BatchModel inner = fake_model(0.002);
+  std::mutex m;
+  std::vector<Point> runs;  // every point the model was run at
+  const BatchModel recording = [&](const std::vector<ModelInput>& in) {
+    {
+      std::lock_guard<std::mutex> lock(m);
+      for (const auto& i : in) runs.push_back({i.values.at(p[0].path), i.values.at(p[1].path)});
+    }
+    return inner(in);
+  };
+  Objective obj(c.space, test::twin_target(), {}, recording, twin_options(60));
+  ASSERT_TRUE(run_calibration(obj, c).ok);
+  std::size_t at_start = 0;
+  for (const Point& x : runs)
+    at_start += std::abs(x[0] / start[0] - 1) < 1e-12 && std::abs(x[1] / start[1] - 1) < 1e-12;
+  EXPECT_EQ(at_start, 1u) << "the start was run " << at_start << " times";
+}
