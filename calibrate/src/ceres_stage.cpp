@@ -40,12 +40,7 @@ class BatchedCostFunction final : public ceres::CostFunction {
   double step_;
 };
 
-// Ends the solve past the budget, and at the objective's noise floor: when a step was
-// rejected although the local model had promised less than `predicted_tolerance` of the
-// objective. The DEM objective is chaotic in the parameters (calibrate/README.md), so near the
-// optimum the model's promise is far below the noise, every further trial step is rejected,
-// and Ceres shrinks its trust region through several more of them (measured, the main job
-// before session 26: five, each a triaxial set) before its own tolerances end it.
+// Ends the solve past the budget, and at the objective's noise floor (noise_floor_reached).
 class StopCallback final : public ceres::IterationCallback {
  public:
   StopCallback(const Objective& objective, double predicted_tolerance)
@@ -56,21 +51,10 @@ class StopCallback final : public ceres::IterationCallback {
       cost_ = it.cost;  // the cost at Ceres' current point (the start at iteration 0)
       return ceres::SOLVER_CONTINUE;
     }
-    // relative_decrease is the actual decrease over the model's, so the model's is their
-    // quotient. An invalid step (a failed evaluation) has no model comparison.
-    if (tolerance_ > 0 && it.step_is_valid && it.relative_decrease != 0 && cost_ > 0) {
-      const double predicted = it.cost_change / it.relative_decrease;
-      if (predicted >= 0 && predicted < tolerance_ * cost_) {
-        char buf[200];
-        std::snprintf(buf, sizeof buf,
-                      "stopped at the noise floor: a step the model promised %.3g %% of the "
-                      "objective changed it by %+.3g %%",
-                      100 * predicted / cost_, -100 * it.cost_change / cost_);
-        reason_ = buf;
-        return ceres::SOLVER_TERMINATE_SUCCESSFULLY;
-      }
-    }
-    return ceres::SOLVER_CONTINUE;
+    // An invalid step (a failed evaluation) has no model comparison.
+    if (!it.step_is_valid) return ceres::SOLVER_CONTINUE;
+    reason_ = noise_floor_reached(cost_, it.cost_change, it.relative_decrease, tolerance_);
+    return reason_.empty() ? ceres::SOLVER_CONTINUE : ceres::SOLVER_TERMINATE_SUCCESSFULLY;
   }
   const std::string& reason() const { return reason_; }
 
@@ -82,6 +66,24 @@ class StopCallback final : public ceres::IterationCallback {
 };
 
 }  // namespace
+
+std::string noise_floor_reached(double cost, double cost_change, double relative_decrease,
+                                double tolerance) {
+  // Ceres' relative_decrease is the actual decrease over the model's, so the model's promise
+  // is their quotient.
+  constexpr double kNoiseRatio = 10;
+  if (!(tolerance > 0 && cost > 0 && relative_decrease != 0)) return "";
+  const double promised = cost_change / relative_decrease;
+  if (!(promised >= 0 && promised < tolerance * cost && cost_change < 0 &&
+        -cost_change > kNoiseRatio * promised))
+    return "";
+  char buf[200];
+  std::snprintf(buf, sizeof buf,
+                "stopped at the noise floor: a step the model promised %.3g %% of the objective "
+                "changed it by %+.3g %%",
+                100 * promised / cost, -100 * cost_change / cost);
+  return buf;
+}
 
 StageResult run_ceres_stage(Objective& objective, const Point& start,
                             const OptimizerOptions& options) {

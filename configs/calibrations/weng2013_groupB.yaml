@@ -6,8 +6,8 @@ scene: scenes/weng2013_groupB.yaml
 target: weng2013_groupB
 model: dem
 # calib, not ci, since session 21: at group B's Table 1 point ci's c is about 12 kPa below the
-# standard level's, calib's about 4 (reports/fidelity/levels/). This run takes about 70 s
-# (session 24; 22 evaluations).
+# standard level's, calib's about 4 (reports/fidelity/levels/). This run takes about 55 s
+# (session 26; 16 evaluations: Ceres stops at the noise floor, optimizer.predicted_tolerance).
 fidelity: calib
 seeds: [1, 2]
 # At ci fidelity the truncated grading needs the paper's dense generation (mu_gen 0.01) to

@@ -210,3 +210,22 @@ TEST(TwinExperiment, TheStartIsOneEvaluation) {
     at_start += std::abs(x[0] / start[0] - 1) < 1e-12 && std::abs(x[1] / start[1] - 1) < 1e-12;
   EXPECT_EQ(at_start, 1u) << "the start was run " << at_start << " times";
 }
+
+// The noise-floor rule on the steps it was made for (Ceres' IterationSummary values, printed
+// from the runs of session 26). Reference: what the later path of each run found.
+TEST(NoiseFloor, StopsOnANoiseStepAndNotOnAMissedPromise) {
+  // The main job's step after its last Jacobian: promised 0.22 % of the cost 0.0695, raised it
+  // by 113 %. The five steps that followed it were all rejected too.
+  const std::string main_job = noise_floor_reached(0.0694507, -0.0786184, -514.0, 1e-2);
+  EXPECT_NE(main_job.find("promised 0.22 % of the objective changed it by +113 %"),
+            std::string::npos)
+      << main_job;
+  // fast_G's step at cost 13.89: promised 0.81 %, raised it by 1.4 %. Its path went on from
+  // objective 27.8 to 20.7, so this is a missed promise, not noise.
+  EXPECT_EQ(noise_floor_reached(13.8888, -0.1944, -0.1944 / 0.1129, 1e-2), "");
+  // A large promise (an overshoot far from the optimum) goes on, however far it missed.
+  EXPECT_EQ(noise_floor_reached(10.0, -50.0, -50.0 / 2.0, 1e-2), "");
+  // A rejected step that lowered the cost a little goes on; and 0 turns the rule off.
+  EXPECT_EQ(noise_floor_reached(1.0, 1e-6, 1e-4, 1e-2), "");
+  EXPECT_EQ(noise_floor_reached(0.0694507, -0.0786184, -514.0, 0), "");
+}

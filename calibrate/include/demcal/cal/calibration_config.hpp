@@ -24,7 +24,8 @@ struct OptimizerOptions {
   double function_tolerance = 1e-6;   // Ceres relative cost change to stop
   double parameter_tolerance = 1e-5;  // Ceres relative step to stop
   // Ceres stops when a step is rejected that its model had promised less than this fraction
-  // of the objective: the gain is below the objective's noise (ceres_stage.cpp). 0: off.
+  // of the objective, and the objective rose by more than ten times the promise: the gain is
+  // below the objective's noise (noise_floor_reached, optimizer_stage.hpp). 0: off.
   double predicted_tolerance = 1e-2;
   double xtol = 1e-4;                 // NLopt absolute x tolerance, unit-cube units
   double initial_step = 0.1;          // NLopt initial step, unit-cube units

@@ -24,6 +24,20 @@ struct StageResult {
 StageResult run_ceres_stage(Objective& objective, const Point& start,
                             const OptimizerOptions& options);
 
+// The Ceres stage's noise-floor stop, for a rejected step: the reason to stop, or "" to go on.
+// It stops when the local model had promised less than `tolerance` of the cost (by the
+// model's own estimate the fit is that close to its minimum) and the cost rose by more than
+// 10 times that promise (the noise, not the model's error, moved it). The DEM objective is
+// chaotic in the parameters (calibrate/README.md): near the optimum every trial step is then
+// rejected, and Ceres shrinks its trust region through several more of them before its own
+// tolerances end it (the main job before session 26: five, each a triaxial set). The ratio
+// keeps a step that merely missed its promise going: without it the fast_G calibration
+// stopped on a step promised 0.8 % that raised the objective 1.4 %, at objective 26.7, where
+// it goes on to 20.7. cost: at Ceres' current point; cost_change and relative_decrease: the
+// rejected step's (Ceres' IterationSummary); tolerance 0: never.
+std::string noise_floor_reached(double cost, double cost_change, double relative_decrease,
+                                double tolerance);
+
 // NLopt, method bobyqa | sbplx | crs2 | direct_l, at most max_points points.
 StageResult run_nlopt_stage(Objective& objective, const Point& start, const std::string& method,
                             long max_points, const OptimizerOptions& options, long seed);
