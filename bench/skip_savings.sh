@@ -6,14 +6,14 @@
 # `triaxial`); the bond-free kernel's is the ratio of dem_bench's linear and linear_pbond
 # figures on the 5k pack. Each variant runs REPS times, interleaved, and the median is kept
 # (the machines are shared; compare ratios within one run).
-#   bench/skip_savings.sh [LEVEL...]     (default: ci fast; needs build/release)
+#   bench/skip_savings.sh [LEVEL...]     (default: ci calib fast; needs build/release)
 # Prints a Markdown table on stdout.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 BIN=build/release/bin
 
 LEVELS=("$@")
-[ $# -eq 0 ] && LEVELS=(ci fast)
+[ $# -eq 0 ] && LEVELS=(ci calib fast)
 REPS=${REPS:-3}
 SCENE=configs/scenes/weng2013_groupB.yaml
 tmp=$(mktemp -d)

@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <map>
 #include <string>
@@ -92,18 +93,32 @@ std::string point_text(const cal::ParameterSpace& space, const cal::Point& x) {
   return s;
 }
 
-// Temp files (NAME.tmp.<pid>) that a killed run left in `dir`: their writer is gone, and the
-// complete file under NAME is the previous one. Removing them keeps a resumed --out clean.
+// Temp files (NAME.tmp.<pid>) that a killed run left in `dir` or below it (the report's
+// figures and page, the fitted point's rerun in best/): their writer is gone, and the complete
+// file under NAME is the previous one. Removing them keeps a resumed --out clean. A writer
+// still alive (a killed run's report, which outlives it) keeps its files.
+// Whether the process that named a temp file may still write it. A zombie cannot: a killed
+// run's report child stays one until init reaps it, which can take longer than a restart.
+bool writer_alive(long pid) {
+  if (::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH) return false;
+  std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
+  std::string line;
+  if (!std::getline(stat, line)) return true;  // no /proc: trust kill()
+  const auto name_end = line.rfind(')');       // "pid (name) state ..."
+  return !(name_end != std::string::npos && name_end + 2 < line.size() &&
+           line[name_end + 2] == 'Z');
+}
+
 void remove_stale_temp_files(const std::string& dir) {
   std::error_code ec;
-  for (const auto& entry : fs::directory_iterator(dir, ec)) {
+  for (const auto& entry : fs::recursive_directory_iterator(dir, ec)) {
     const std::string name = entry.path().filename().string();
     const auto at = name.rfind(".tmp.");
     if (at == std::string::npos || !entry.is_regular_file()) continue;
     const std::string pid_text = name.substr(at + 5);
     if (pid_text.empty() || pid_text.find_first_not_of("0123456789") != std::string::npos) continue;
     const long pid = std::stol(pid_text);
-    if (pid == ::getpid() || (::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH)) {
+    if (pid == ::getpid() || !writer_alive(pid)) {
       fs::remove(entry.path(), ec);
       std::cout << "removed " << entry.path().string() << " (left by an interrupted run)\n";
     }

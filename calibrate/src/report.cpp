@@ -112,7 +112,7 @@ std::string summary_yaml(const CalibrationResult& r, const Objective& obj,
   o << "stages:\n";
   for (const auto& s : r.stages)
     o << "  - {method: " << s.method << ", points: " << s.points
-      << ", objective: " << num(s.objective) << "}\n";
+      << ", objective: " << num(s.objective) << ", message: " << quoted(s.message) << "}\n";
   return o.str();
 }
 

@@ -56,7 +56,10 @@ def save(fig, stem):
     names = []
     for ext in ("png", "svg"):
         out = f"{stem}.{ext}"
-        tmp = f"{stem}.tmp.{ext}"
+        # NAME.tmp.<pid>, as the C++ writers name theirs: two reports of one run directory
+        # (a killed calibrate's orphaned report beside its restart's) never share a temporary
+        # file, and a restart removes the ones a dead writer left (calibrate.cpp).
+        tmp = f"{out}.tmp.{os.getpid()}"
         # No date and fixed element ids in the SVG, so that regenerating a report from the same
         # data gives the same files (committed reports stay diff-free).
         import matplotlib

@@ -90,7 +90,7 @@ class Page:
         paths = []
         for name, body in (("index.html", self.html()), ("report.md", self.markdown())):
             path = os.path.join(out_dir, name)
-            tmp = path + ".tmp"
+            tmp = f"{path}.tmp.{os.getpid()}"  # as figures.save names its temporary files
             with open(tmp, "w") as f:
                 f.write(body)
             os.replace(tmp, path)

@@ -351,8 +351,9 @@ def calibration_page(run_dir, out_dir, target=None):
                 "objective and free parameters against the evaluation index")
     stages = s.get("stages", []) or []
     if stages:
-        page.table(["stage (this process)", "points", "objective at its end"],
-                   [[st["method"], st["points"], fmt(st["objective"], ".5g")] for st in stages])
+        page.table(["stage (this process)", "points", "objective at its end", "how it ended"],
+                   [[st["method"], st["points"], fmt(st["objective"], ".5g"),
+                     st.get("message", "")] for st in stages])
     best = os.path.join(run_dir, "best")
     if os.path.exists(os.path.join(best, "results.h5")):
         page.heading("The best point, rerun with unload-reload cycles to the final strain", 2)

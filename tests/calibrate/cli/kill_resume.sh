@@ -23,13 +23,21 @@ echo "uninterrupted run: $duration s, $(grep -c . "$work/reference.txt") lines o
 # a restart that ends before its kill is reported and is the final run's predecessor.
 moments=$(awk -v s="$seed" -v n="$kills" -v d="$duration" \
   'BEGIN { srand(s); for (i = 0; i < n; i++) printf "%.3f\n", 0.3 + 1.5 * d / n * rand() }')
-k=0
+k=0 landed=0
 for t in $moments; do
   k=$((k + 1))
-  "$calibrate" --config "$config" --out "$run" --quiet > "$work/kill_$k.txt" 2>&1 &
+  # In its own process group, killed whole as a terminal's ^C or a batch system would: the
+  # report's python child dies with it, mid-figure at times, and leaves its temporary files
+  # for the restart to remove. (Killing calibrate alone left that child writing the report
+  # beside the restart's, into the same files.)
+  setsid "$calibrate" --config "$config" --out "$run" --quiet > "$work/kill_$k.txt" 2>&1 &
   pid=$!
   sleep "$t"
-  kill -KILL "$pid" 2> /dev/null || echo "kill $k at $t s: the run had already ended"
+  if kill -KILL "-$pid" 2> /dev/null; then
+    landed=$((landed + 1))
+  else
+    echo "kill $k at $t s: the run had already ended"
+  fi
   wait "$pid" || true
   if [ -f "$run/log.h5" ]; then
     echo "kill $k at $t s: $("$check" "$ref/log.h5" "$run/log.h5" --partial)"
@@ -46,8 +54,16 @@ for t in $moments; do
   done
 done
 
+# A test whose kills all came too late (or could not be sent) would test nothing.
+if [ "$landed" -eq 0 ]; then
+  echo "FAILED: none of the $kills kills landed in a running calibration"
+  exit 1
+fi
+echo "$landed of $kills kills landed in a running calibration"
 "$calibrate" --config "$config" --out "$run" --quiet > "$work/final.txt"
 grep -h "resuming from" "$work/final.txt" || true
+echo "temporary files of killed runs removed by their restarts: $(cat "$work"/kill_*.txt \
+  "$work/final.txt" | grep -c '(left by an interrupted run)' || true)"
 "$check" "$ref/log.h5" "$run/log.h5"
 if ! strip "$ref/summary.yaml" > "$work/ref_summary" || ! strip "$run/summary.yaml" > "$work/run_summary"; then
   echo "FAILED: summary.yaml missing"
