@@ -93,10 +93,6 @@ std::string point_text(const cal::ParameterSpace& space, const cal::Point& x) {
   return s;
 }
 
-// Temp files (NAME.tmp.<pid>) that a killed run left in `dir` or below it (the report's
-// figures and page, the fitted point's rerun in best/): their writer is gone, and the complete
-// file under NAME is the previous one. Removing them keeps a resumed --out clean. A writer
-// still alive (a killed run's report, which outlives it) keeps its files.
 // Whether the process that named a temp file may still write it. A zombie cannot: a killed
 // run's report child stays one until init reaps it, which can take longer than a restart.
 bool writer_alive(long pid) {
@@ -109,18 +105,29 @@ bool writer_alive(long pid) {
            line[name_end + 2] == 'Z');
 }
 
+// Temp files (NAME.tmp.<pid>) that a killed run left in `dir` and the folders calibrate writes
+// below it (the report's figures and page, the fitted point's rerun): their writer is gone,
+// and the complete file under NAME is the previous one. Removing them keeps a resumed --out
+// clean. A writer still alive (a killed run's report child, which can outlive it) keeps its
+// files. PIDs are this host's: a run directory shared with another host is not supported.
 void remove_stale_temp_files(const std::string& dir) {
-  std::error_code ec;
-  for (const auto& entry : fs::recursive_directory_iterator(dir, ec)) {
-    const std::string name = entry.path().filename().string();
-    const auto at = name.rfind(".tmp.");
-    if (at == std::string::npos || !entry.is_regular_file()) continue;
-    const std::string pid_text = name.substr(at + 5);
-    if (pid_text.empty() || pid_text.find_first_not_of("0123456789") != std::string::npos) continue;
-    const long pid = std::stol(pid_text);
-    if (pid == ::getpid() || !writer_alive(pid)) {
-      fs::remove(entry.path(), ec);
-      std::cout << "removed " << entry.path().string() << " (left by an interrupted run)\n";
+  for (const fs::path& d : {fs::path(dir), fs::path(dir) / "report", fs::path(dir) / "best",
+                           fs::path(dir) / "best" / "report"}) {
+    std::error_code ec;
+    for (fs::directory_iterator it(d, ec), end; !ec && it != end; it.increment(ec)) {
+      const std::string name = it->path().filename().string();
+      const auto at = name.rfind(".tmp.");
+      if (at == std::string::npos || !it->is_regular_file(ec)) continue;
+      const std::string pid_text = name.substr(at + 5);
+      if (pid_text.empty() || pid_text.size() > 9 ||
+          pid_text.find_first_not_of("0123456789") != std::string::npos)
+        continue;
+      const long pid = std::stol(pid_text);
+      if (pid == ::getpid() || !writer_alive(pid)) {
+        std::error_code rm;
+        if (fs::remove(it->path(), rm))
+          std::cout << "removed " << it->path().string() << " (left by an interrupted run)\n";
+      }
     }
   }
 }

@@ -129,9 +129,10 @@ CalibrationResult run_calibration(Objective& objective, const CalibrationConfig&
   // The start as the stages first ask for it, through the unit cube: the round trip can change
   // the last bits of a log-scaled parameter, and the objective is chaotic in them, so the
   // config's own bits would be one more evaluation (two at the start of every fit until
-  // session 26).
+  // session 26). With no stage the config's own point is the one evaluated.
   const ParameterSpace& space = objective.space();
-  objective.evaluate(space.from_unit(space.to_unit(x)), "start");
+  const bool no_stage = opt.global_stage == "none" && opt.method == "none";
+  objective.evaluate(no_stage ? x : space.from_unit(space.to_unit(x)), "start");
 
   if (opt.global_stage != "none" && !objective.budget_exhausted()) {
     result.stages.push_back(

@@ -12,7 +12,9 @@ namespace {
 
 class BatchedCostFunction final : public ceres::CostFunction {
  public:
-  BatchedCostFunction(Objective& objective, double step) : objective_(objective), step_(step) {
+  // trial_ok: set to whether the last point evaluated alone (a trial step) succeeded.
+  BatchedCostFunction(Objective& objective, double step, bool* trial_ok)
+      : objective_(objective), step_(step), trial_ok_(trial_ok) {
     set_num_residuals(static_cast<int>(objective.residual_count()));
     mutable_parameter_block_sizes()->push_back(static_cast<int>(objective.space().size()));
   }
@@ -30,6 +32,7 @@ class BatchedCostFunction final : public ceres::CostFunction {
       std::copy(jac.J.begin(), jac.J.end(), jacobians[0]);
     } else {
       const Evaluation e = objective_.evaluate(x, "ceres");
+      *trial_ok_ = e.ok;
       std::copy(e.residuals.begin(), e.residuals.end(), residuals);
     }
     return true;
@@ -38,22 +41,30 @@ class BatchedCostFunction final : public ceres::CostFunction {
  private:
   Objective& objective_;
   double step_;
+  bool* trial_ok_;
 };
 
 // Ends the solve past the budget, and at the objective's noise floor (noise_floor_reached).
 class StopCallback final : public ceres::IterationCallback {
  public:
-  StopCallback(const Objective& objective, double predicted_tolerance)
-      : objective_(objective), tolerance_(predicted_tolerance) {}
+  StopCallback(const Objective& objective, double predicted_tolerance, const bool* trial_ok)
+      : objective_(objective), tolerance_(predicted_tolerance), trial_ok_(trial_ok) {}
   ceres::CallbackReturnType operator()(const ceres::IterationSummary& it) override {
     if (objective_.budget_exhausted()) return ceres::SOLVER_TERMINATE_SUCCESSFULLY;
     if (it.step_is_successful) {
       cost_ = it.cost;  // the cost at Ceres' current point (the start at iteration 0)
+      rejected_ = 0;
       return ceres::SOLVER_CONTINUE;
     }
-    // An invalid step (a failed evaluation) has no model comparison.
+    // An invalid step is one the model promised no decrease for (Ceres then reports a
+    // relative decrease of 0): there is no promise to compare.
+    const RejectedStep step{.cost = cost_,
+                            .cost_change = it.cost_change,
+                            .relative_decrease = it.relative_decrease,
+                            .trial_ok = *trial_ok_,
+                            .first_since_accepted = rejected_++ == 0};
     if (!it.step_is_valid) return ceres::SOLVER_CONTINUE;
-    reason_ = noise_floor_reached(cost_, it.cost_change, it.relative_decrease, tolerance_);
+    reason_ = noise_floor_reached(step, tolerance_);
     return reason_.empty() ? ceres::SOLVER_CONTINUE : ceres::SOLVER_TERMINATE_SUCCESSFULLY;
   }
   const std::string& reason() const { return reason_; }
@@ -61,27 +72,31 @@ class StopCallback final : public ceres::IterationCallback {
  private:
   const Objective& objective_;
   double tolerance_;
+  const bool* trial_ok_;
   double cost_ = 0;
+  int rejected_ = 0;  // rejected steps since the last accepted one
   std::string reason_;
 };
 
 }  // namespace
 
-std::string noise_floor_reached(double cost, double cost_change, double relative_decrease,
-                                double tolerance) {
+std::string noise_floor_reached(const RejectedStep& step, double tolerance) {
   // Ceres' relative_decrease is the actual decrease over the model's, so the model's promise
   // is their quotient.
   constexpr double kNoiseRatio = 10;
-  if (!(tolerance > 0 && cost > 0 && relative_decrease != 0)) return "";
-  const double promised = cost_change / relative_decrease;
-  if (!(promised >= 0 && promised < tolerance * cost && cost_change < 0 &&
-        -cost_change > kNoiseRatio * promised))
+  const double cost = step.cost, change = step.cost_change;
+  if (!(tolerance > 0 && cost > 0 && step.relative_decrease != 0 && step.trial_ok &&
+        step.first_since_accepted))
+    return "";
+  const double promised = change / step.relative_decrease;
+  if (!(promised >= 0 && promised < tolerance * cost && change < 0 &&
+        -change > kNoiseRatio * promised))
     return "";
   char buf[200];
   std::snprintf(buf, sizeof buf,
                 "stopped at the noise floor: a step the model promised %.3g %% of the objective "
                 "changed it by %+.3g %%",
-                100 * promised / cost, -100 * cost_change / cost);
+                100 * promised / cost, -100 * change / cost);
   return buf;
 }
 
@@ -93,7 +108,9 @@ StageResult run_ceres_stage(Objective& objective, const Point& start,
   ceres::Problem::Options problem_options;
   problem_options.cost_function_ownership = ceres::TAKE_OWNERSHIP;
   ceres::Problem problem(problem_options);
-  problem.AddResidualBlock(new BatchedCostFunction(objective, options.fd_step), nullptr, u.data());
+  bool trial_ok = true;
+  problem.AddResidualBlock(new BatchedCostFunction(objective, options.fd_step, &trial_ok), nullptr,
+                           u.data());
   for (std::size_t i = 0; i < n; ++i) {
     problem.SetParameterLowerBound(u.data(), static_cast<int>(i), 0.0);
     problem.SetParameterUpperBound(u.data(), static_cast<int>(i), 1.0);
@@ -114,7 +131,7 @@ StageResult run_ceres_stage(Objective& objective, const Point& start,
   solver.logging_type = ceres::SILENT;
   solver.minimizer_progress_to_stdout = false;
   solver.num_threads = 1;  // the objective parallelises its batches itself
-  StopCallback callback(objective, options.predicted_tolerance);
+  StopCallback callback(objective, options.predicted_tolerance, &trial_ok);
   solver.callbacks.push_back(&callback);
   ceres::Solver::Summary summary;
   ceres::Solve(solver, &problem, &summary);

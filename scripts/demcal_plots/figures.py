@@ -10,6 +10,8 @@ import os
 import numpy as np
 from matplotlib.figure import Figure
 
+from .atomic import temp_name
+
 MPA = 1e-6
 PCT = 100.0
 DEG = 180.0 / math.pi
@@ -56,10 +58,7 @@ def save(fig, stem):
     names = []
     for ext in ("png", "svg"):
         out = f"{stem}.{ext}"
-        # NAME.tmp.<pid>, as the C++ writers name theirs: two reports of one run directory
-        # (a killed calibrate's orphaned report beside its restart's) never share a temporary
-        # file, and a restart removes the ones a dead writer left (calibrate.cpp).
-        tmp = f"{out}.tmp.{os.getpid()}"
+        tmp = temp_name(out)
         # No date and fixed element ids in the SVG, so that regenerating a report from the same
         # data gives the same files (committed reports stay diff-free).
         import matplotlib

@@ -3,6 +3,8 @@ Markdown twin. Figures are files next to the page, linked by relative names."""
 import html
 import os
 
+from .atomic import temp_name
+
 
 class Page:
     def __init__(self, title):
@@ -90,7 +92,7 @@ class Page:
         paths = []
         for name, body in (("index.html", self.html()), ("report.md", self.markdown())):
             path = os.path.join(out_dir, name)
-            tmp = f"{path}.tmp.{os.getpid()}"  # as figures.save names its temporary files
+            tmp = temp_name(path)
             with open(tmp, "w") as f:
                 f.write(body)
             os.replace(tmp, path)

@@ -150,19 +150,35 @@ TEST(TwinExperiment, CeresTrialStepsCostOneEvaluationEach) {
               jacobians);
 }
 
-// Ceres stops at the objective's noise floor (ceres_stage.cpp): a rejected step that the model
-// had promised under 1 % of the objective ends the solve. The twin target here has a misfit no
-// parameters remove (q_f at 0.8 MPa 10 % high, 5 uncertainties), as a measured target has, so
-// near the optimum the model promises little while the seed noise moves the objective more.
-// With the rule off (predicted_tolerance 0) Ceres tries more rejected steps and ends at the
-// same fit. Reference: the run with the rule off.
+// The main job's two parameters (ball friction, bond modulus on a log scale 0.05-5 MPa),
+// starting where it starts, with its finite-difference step and iteration cap.
+static CalibrationConfig main_job_shaped_config(long budget) {
+  CalibrationConfig c = twin_config("ceres", "none", budget);
+  c.space = ParameterSpace(std::vector<Parameter>{
+      {"materials.ball_ball.friction", "mu", io::Dim::Dimensionless, 0.1, 1.0, 0.5, Scale::linear},
+      {"materials.ball_ball.bond.effective_modulus", "Eb", io::Dim::Pressure, 0.05e6, 5e6,
+       0.35e6, Scale::log}});
+  c.optimizer.fd_step = 0.05;
+  c.optimizer.max_iterations = 8;
+  return c;
+}
+
+// Ceres stops at the objective's noise floor (ceres_stage.cpp): the first rejected step after an
+// accepted one, promised under 1 % of the objective and overturned by more than 10x that,
+// ends the solve. Shaped like the main job, with a twin target that has a misfit no parameters
+// remove (q_f at 0.8 MPa 10 % high, 5 uncertainties), as a measured target has, and seed
+// noise 0.002. Reference: the same run with the rule off (predicted_tolerance 0), which
+// rejects more trial steps until the iteration cap and ends at the same best point. (Over
+// noise 0.002-0.01, misfits 0-20 % and steps 0.02-0.05 the rule fired in 5 of 18 runs; in one
+// of them, noise 0.005, misfit 10 %, step 0.05, the fit ended 2 % higher in objective than
+// with the rule off: 21.17 against 20.71.)
 TEST(TwinExperiment, CeresStopsAtTheNoiseFloor) {
   Target target = test::twin_target();
   target.tests[2].q_f->value *= 1.1;
   const auto run = [&](double tolerance) {
-    CalibrationConfig c = twin_config("ceres", "none", 200);
+    CalibrationConfig c = main_job_shaped_config(120);
     c.optimizer.predicted_tolerance = tolerance;
-    Objective obj(c.space, target, {}, fake_model(0.002), twin_options(200));
+    Objective obj(c.space, target, {}, fake_model(0.002), twin_options(120));
     return run_calibration(obj, c);
   };
   const CalibrationResult on = run(1e-2), off = run(0);
@@ -173,9 +189,8 @@ TEST(TwinExperiment, CeresStopsAtTheNoiseFloor) {
   EXPECT_EQ(off.stages[0].message.find("noise floor"), std::string::npos) << off.stages[0].message;
   EXPECT_LT(on.stages[0].points, off.stages[0].points)
       << on.stages[0].message << " | " << off.stages[0].message;
-  EXPECT_NEAR(on.chi2 / off.chi2, 1.0, 0.01) << on.stages[0].message;
-  for (std::size_t i = 0; i < on.best.x.size(); ++i)
-    EXPECT_NEAR(on.best.x[i] / off.best.x[i], 1.0, 0.01) << on.parameters[i].name;
+  EXPECT_EQ(on.chi2, off.chi2);
+  EXPECT_EQ(on.best.x, off.best.x);
   std::printf("noise floor stop: %ld points (objective %.5g), without it %ld (%.5g)\n",
               on.stages[0].points, on.chi2, off.stages[0].points, off.chi2);
 }
@@ -184,12 +199,7 @@ TEST(TwinExperiment, CeresStopsAtTheNoiseFloor) {
 // one evaluation, not two that differ in their last bits. The main job's bond modulus (log
 // scale 0.05-5 MPa, start 0.35 MPa) is a start the round trip changes.
 TEST(TwinExperiment, TheStartIsOneEvaluation) {
-  CalibrationConfig c = twin_config("ceres", "none", 60);
-  std::vector<Parameter> p{
-      {"materials.ball_ball.friction", "mu", io::Dim::Dimensionless, 0.1, 1.0, 0.5, Scale::linear},
-      {"materials.ball_ball.bond.effective_modulus", "Eb", io::Dim::Pressure, 0.05e6, 5e6,
-       0.35e6, Scale::log}};
-  c.space = ParameterSpace(p);
+  const CalibrationConfig c = main_job_shaped_config(60);
   const Point start = c.space.start();
   ASSERT_NE(c.space.from_unit(c.space.to_unit(start))[1], start[1])
       << "the round trip keeps this start's bits: the test would show nothing";
@@ -199,7 +209,8 @@ TEST(TwinExperiment, TheStartIsOneEvaluation) {
   const BatchModel recording = [&](const std::vector<ModelInput>& in) {
     {
       std::lock_guard<std::mutex> lock(m);
-      for (const auto& i : in) runs.push_back({i.values.at(p[0].path), i.values.at(p[1].path)});
+      for (const auto& i : in)
+        runs.push_back({i.values.at(c.space[0].path), i.values.at(c.space[1].path)});
     }
     return inner(in);
   };
@@ -216,16 +227,36 @@ TEST(TwinExperiment, TheStartIsOneEvaluation) {
 TEST(NoiseFloor, StopsOnANoiseStepAndNotOnAMissedPromise) {
   // The main job's step after its last Jacobian: promised 0.22 % of the cost 0.0695, raised it
   // by 113 %. The five steps that followed it were all rejected too.
-  const std::string main_job = noise_floor_reached(0.0694507, -0.0786184, -514.0, 1e-2);
-  EXPECT_NE(main_job.find("promised 0.22 % of the objective changed it by +113 %"),
-            std::string::npos)
-      << main_job;
+  const RejectedStep main_job{.cost = 0.0694507, .cost_change = -0.0786184,
+                              .relative_decrease = -514.0};
+  const std::string why = noise_floor_reached(main_job, 1e-2);
+  EXPECT_NE(why.find("promised 0.22 % of the objective changed it by +113 %"), std::string::npos)
+      << why;
   // fast_G's step at cost 13.89: promised 0.81 %, raised it by 1.4 %. Its path went on from
   // objective 27.8 to 20.7, so this is a missed promise, not noise.
-  EXPECT_EQ(noise_floor_reached(13.8888, -0.1944, -0.1944 / 0.1129, 1e-2), "");
+  EXPECT_EQ(noise_floor_reached({.cost = 13.8888, .cost_change = -0.1944,
+                                 .relative_decrease = -0.1944 / 0.1129},
+                                1e-2),
+            "");
   // A large promise (an overshoot far from the optimum) goes on, however far it missed.
-  EXPECT_EQ(noise_floor_reached(10.0, -50.0, -50.0 / 2.0, 1e-2), "");
-  // A rejected step that lowered the cost a little goes on; and 0 turns the rule off.
-  EXPECT_EQ(noise_floor_reached(1.0, 1e-6, 1e-4, 1e-2), "");
-  EXPECT_EQ(noise_floor_reached(0.0694507, -0.0786184, -514.0, 0), "");
+  EXPECT_EQ(noise_floor_reached({.cost = 10.0, .cost_change = -50.0,
+                                 .relative_decrease = -50.0 / 2.0},
+                                1e-2),
+            "");
+  // A small promise (0.5 %) met by a small decrease that Ceres still rejected goes on: the
+  // objective did not rise.
+  EXPECT_EQ(noise_floor_reached({.cost = 1.0, .cost_change = 1e-6,
+                                 .relative_decrease = 1e-6 / 5e-3},
+                                1e-2),
+            "");
+  // The main job's step goes on if its trial point failed (a penalty is a rise, not noise), if
+  // it is not the first rejection since an accepted step (the trust region shrank the promise),
+  // or with the rule off.
+  RejectedStep failed = main_job;
+  failed.trial_ok = false;
+  EXPECT_EQ(noise_floor_reached(failed, 1e-2), "");
+  RejectedStep second = main_job;
+  second.first_since_accepted = false;
+  EXPECT_EQ(noise_floor_reached(second, 1e-2), "");
+  EXPECT_EQ(noise_floor_reached(main_job, 0), "");
 }

@@ -23,13 +23,20 @@ echo "uninterrupted run: $duration s, $(grep -c . "$work/reference.txt") lines o
 # a restart that ends before its kill is reported and is the final run's predecessor.
 moments=$(awk -v s="$seed" -v n="$kills" -v d="$duration" \
   'BEGIN { srand(s); for (i = 0; i < n; i++) printf "%.3f\n", 0.3 + 1.5 * d / n * rand() }')
-k=0 landed=0
+k=0 landed=0 pid=""
+# Each calibrate runs in a session of its own, out of reach of a ^C to this script: kill its
+# group when the script ends or is stopped.
+cleanup() { if [ -n "$pid" ]; then kill -KILL "-$pid" 2> /dev/null || true; fi; }
+trap cleanup EXIT
+trap 'cleanup; exit 1' INT TERM
 for t in $moments; do
   k=$((k + 1))
   # In its own process group, killed whole as a terminal's ^C or a batch system would: the
   # report's python child dies with it, mid-figure at times, and leaves its temporary files
   # for the restart to remove. (Killing calibrate alone left that child writing the report
   # beside the restart's, into the same files.)
+  # setsid execs without forking here (a background child of a shell without job control is
+  # not a group leader), so $! is calibrate and its group; were it not, no kill would land.
   setsid "$calibrate" --config "$config" --out "$run" --quiet > "$work/kill_$k.txt" 2>&1 &
   pid=$!
   sleep "$t"
@@ -39,6 +46,7 @@ for t in $moments; do
     echo "kill $k at $t s: the run had already ended"
   fi
   wait "$pid" || true
+  pid=""
   if [ -f "$run/log.h5" ]; then
     echo "kill $k at $t s: $("$check" "$ref/log.h5" "$run/log.h5" --partial)"
     "$check" "$ref/log.h5" "$run/log.h5" --partial > /dev/null

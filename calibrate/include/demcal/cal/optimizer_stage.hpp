@@ -25,18 +25,25 @@ StageResult run_ceres_stage(Objective& objective, const Point& start,
                             const OptimizerOptions& options);
 
 // The Ceres stage's noise-floor stop, for a rejected step: the reason to stop, or "" to go on.
-// It stops when the local model had promised less than `tolerance` of the cost (by the
-// model's own estimate the fit is that close to its minimum) and the cost rose by more than
-// 10 times that promise (the noise, not the model's error, moved it). The DEM objective is
-// chaotic in the parameters (calibrate/README.md): near the optimum every trial step is then
-// rejected, and Ceres shrinks its trust region through several more of them before its own
-// tolerances end it (the main job before session 26: five, each a triaxial set). The ratio
-// keeps a step that merely missed its promise going: without it the fast_G calibration
-// stopped on a step promised 0.8 % that raised the objective 1.4 %, at objective 26.7, where
-// it goes on to 20.7. cost: at Ceres' current point; cost_change and relative_decrease: the
-// rejected step's (Ceres' IterationSummary); tolerance 0: never.
-std::string noise_floor_reached(double cost, double cost_change, double relative_decrease,
-                                double tolerance);
+// It stops when the local model had promised less than `tolerance` of the cost and the cost
+// rose by more than 10 times that promise: the noise, not the model's error, moved it. The
+// DEM objective is chaotic in the parameters (calibrate/README.md): near the optimum every
+// trial step is then rejected, and Ceres shrinks its trust region through several more of
+// them before its iteration cap or its tolerances end it (the main job before session 26:
+// five, each a triaxial set). The ratio keeps a step that merely missed its promise going:
+// without it the fast_G calibration stopped at objective 27.8 on a step promised 0.8 % that
+// raised it 1.4 %, where its path goes on to 20.7. Only the first rejection after an accepted
+// step counts (later ones are promised less because Ceres shrank its trust region, not
+// because the fit is near the minimum), and not a trial point that failed (its penalty is a
+// rise, but not noise).
+struct RejectedStep {
+  double cost = 0;               // at Ceres' current (last accepted) point
+  double cost_change = 0;        // Ceres' IterationSummary: old cost - trial cost
+  double relative_decrease = 0;  // Ceres' IterationSummary: actual / model decrease
+  bool trial_ok = true;          // the trial point's evaluation succeeded
+  bool first_since_accepted = true;
+};
+std::string noise_floor_reached(const RejectedStep& step, double tolerance);  // tolerance 0: never
 
 // NLopt, method bobyqa | sbplx | crs2 | direct_l, at most max_points points.
 StageResult run_nlopt_stage(Objective& objective, const Point& start, const std::string& method,
