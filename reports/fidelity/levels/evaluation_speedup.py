@@ -18,6 +18,7 @@ CHECKS = [  # folder, the point it checks
     ("fitted_s24", "the main job's fit"),
     ("groupA_s24", "group A's fit, group A's scene"),
     ("groupAparams_onB_s25", "group A's fit, group B's scene"),
+    ("fitted_noloops_s26", "the main job's fit, no loops (its own evaluation)"),
 ]
 
 
