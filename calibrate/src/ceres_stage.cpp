@@ -1,5 +1,6 @@
 // The Ceres stage: a CostFunction whose every evaluation is one batch of the objective (central
-// point plus perturbed points), bounds on the unit cube, and a budget callback.
+// point plus perturbed points), bounds on the unit cube, and a callback that ends the solve past
+// the budget or at the objective's noise floor.
 #include <ceres/ceres.h>
 
 #include <cstdio>
