@@ -125,26 +125,30 @@ CalibrationResult run_calibration(Objective& objective, const CalibrationConfig&
   CalibrationResult result;
   const OptimizerOptions& opt = config.optimizer;
   const long seed = config.seeds.front();
-  Point x = objective.space().start();
   // The start as the stages first ask for it, through the unit cube: the round trip can change
   // the last bits of a log-scaled parameter, and the objective is chaotic in them, so the
   // config's own bits would be one more evaluation (two at the start of every fit until
   // session 26). With no stage the config's own point is the one evaluated.
   const ParameterSpace& space = objective.space();
+  const Point x0 = space.start();
+  std::vector<double> u = space.to_unit(x0);  // where the next stage starts, unit coordinates
   const bool no_stage = opt.global_stage == "none" && opt.method == "none";
-  objective.evaluate(no_stage ? x : space.from_unit(space.to_unit(x)), "start");
+  objective.evaluate(no_stage ? x0 : space.from_unit(u), "start");
 
   if (opt.global_stage != "none" && !objective.budget_exhausted()) {
     result.stages.push_back(
-        run_nlopt_stage(objective, x, opt.global_stage, opt.global_evaluations, opt, seed));
-    if (objective.best()) x = objective.best()->x;
+        run_nlopt_stage(objective, u, opt.global_stage, opt.global_evaluations, opt, seed));
+    // The next stage starts at the best point seen, at unit coordinates that map back to its
+    // own bits: its first evaluation is then that point's, from the cache (until session 27
+    // it was a new evaluation of a point a few ulps away).
+    if (objective.best()) u = space.to_unit_exact(objective.best()->x);
   }
   if (!objective.budget_exhausted() && opt.method != "none") {
     if (opt.method == "ceres") {
-      result.stages.push_back(run_ceres_stage(objective, x, opt));
+      result.stages.push_back(run_ceres_stage(objective, u, opt));
     } else {
       const long left = config.max_evaluations - objective.points_asked();
-      result.stages.push_back(run_nlopt_stage(objective, x, opt.method, left, opt, seed));
+      result.stages.push_back(run_nlopt_stage(objective, u, opt.method, left, opt, seed));
     }
   }
   if (!objective.best()) return result;

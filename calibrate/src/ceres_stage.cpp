@@ -4,6 +4,7 @@
 #include <ceres/ceres.h>
 
 #include <cstdio>
+#include <stdexcept>
 #include <string>
 
 #include "demcal/cal/optimizer_stage.hpp"
@@ -101,11 +102,15 @@ std::string noise_floor_reached(const RejectedStep& step, double tolerance) {
   return buf;
 }
 
-StageResult run_ceres_stage(Objective& objective, const Point& start,
+StageResult run_ceres_stage(Objective& objective, const std::vector<double>& unit_start,
                             const OptimizerOptions& options) {
   const long asked_before = objective.points_asked();
   const std::size_t n = objective.space().size();
-  std::vector<double> u = objective.space().to_unit(start);
+  if (unit_start.size() != n)
+    throw std::invalid_argument("run_ceres_stage: the start has " +
+                                std::to_string(unit_start.size()) + " unit coordinates, the "
+                                "space " + std::to_string(n) + " parameters");
+  std::vector<double> u = unit_start;
   ceres::Problem::Options problem_options;
   problem_options.cost_function_ownership = ceres::TAKE_OWNERSHIP;
   ceres::Problem problem(problem_options);

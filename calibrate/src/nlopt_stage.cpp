@@ -1,5 +1,7 @@
 // The NLopt stages: derivative-free minimisation of the sum of squares on the unit cube.
 #include <limits>
+#include <stdexcept>
+#include <string>
 #include <nlopt.hpp>
 
 #include "demcal/cal/optimizer_stage.hpp"
@@ -39,8 +41,9 @@ nlopt::algorithm algorithm_of(const std::string& method) {
 
 }  // namespace
 
-StageResult run_nlopt_stage(Objective& objective, const Point& start, const std::string& method,
-                            long max_points, const OptimizerOptions& options, long seed) {
+StageResult run_nlopt_stage(Objective& objective, const std::vector<double>& unit_start,
+                            const std::string& method, long max_points,
+                            const OptimizerOptions& options, long seed) {
   const std::size_t n = objective.space().size();
   nlopt::opt opt(algorithm_of(method), static_cast<unsigned>(n));
   nlopt::srand(static_cast<unsigned long>(seed));  // CRS2's population: seeded, reproducible
@@ -53,7 +56,11 @@ StageResult run_nlopt_stage(Objective& objective, const Point& start, const std:
   opt.set_ftol_rel(1e-10);
   if (method == "bobyqa" || method == "sbplx") opt.set_initial_step(options.initial_step);
   if (method == "crs2") opt.set_population(static_cast<unsigned>(10 * (n + 1)));
-  std::vector<double> u = objective.space().to_unit(start);
+  if (unit_start.size() != n)
+    throw std::invalid_argument("run_nlopt_stage: the start has " +
+                                std::to_string(unit_start.size()) + " unit coordinates, the "
+                                "space " + std::to_string(n) + " parameters");
+  std::vector<double> u = unit_start;
   double f = 0;
   StageResult r;
   r.method = method;

@@ -55,15 +55,40 @@ std::vector<double> ParameterSpace::to_unit(const Point& physical) const {
   return u;
 }
 
+double ParameterSpace::from_unit_at(std::size_t i, double unit) const {
+  const auto& p = parameters_.at(i);
+  const double u = std::isfinite(unit) ? std::clamp(unit, 0.0, 1.0) : 0.5;
+  const double x = p.scale == Scale::linear ? p.lower + u * (p.upper - p.lower)
+                                            : p.lower * std::exp(u * std::log(p.upper / p.lower));
+  return std::clamp(x, p.lower, p.upper);
+}
+
 Point ParameterSpace::from_unit(const std::vector<double>& unit) const {
   Point x(unit.size());
-  for (std::size_t i = 0; i < unit.size(); ++i) {
-    const auto& p = parameters_.at(i);
-    const double u = std::isfinite(unit[i]) ? std::clamp(unit[i], 0.0, 1.0) : 0.5;
-    x[i] = p.scale == Scale::linear ? p.lower + u * (p.upper - p.lower)
-                                    : p.lower * std::exp(u * std::log(p.upper / p.lower));
+  for (std::size_t i = 0; i < unit.size(); ++i) x[i] = from_unit_at(i, unit[i]);
+  return x;
+}
+
+std::vector<double> ParameterSpace::to_unit_exact(const Point& physical) const {
+  const Point x = clip(physical);
+  std::vector<double> u = to_unit(x);
+  for (std::size_t i = 0; i < u.size(); ++i) {
+    if (from_unit_at(i, u[i]) == x[i]) continue;
+    double up = u[i], down = u[i];
+    for (int k = 0; k < 64; ++k) {
+      up = std::nextafter(up, 2.0);
+      down = std::nextafter(down, -1.0);
+      if (up <= 1.0 && from_unit_at(i, up) == x[i]) {
+        u[i] = up;
+        break;
+      }
+      if (down >= 0.0 && from_unit_at(i, down) == x[i]) {
+        u[i] = down;
+        break;
+      }
+    }
   }
-  return clip(x);
+  return u;
 }
 
 Point ParameterSpace::start() const {

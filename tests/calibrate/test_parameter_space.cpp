@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <random>
 
 #include "demcal/cal/parameter_space.hpp"
 
@@ -25,6 +27,39 @@ TEST(ParameterSpace, RoundTripsThroughTheUnitCube) {
   EXPECT_NEAR(back[0], 0.3, 1e-15);
   EXPECT_NEAR(back[1] / 3.3e7, 1.0, 1e-12);
   EXPECT_EQ(s[0].name, "mu");  // defaults to the last path segment
+}
+
+// A point that came out of from_unit goes back, through to_unit_exact, to unit coordinates
+// that give its own bits again; to_unit alone misses that on some points (counted, so that the
+// test shows what it checks). Reference: bitwise equality of the round trip. Over the
+// spaces of the main job (mu 0.1-1 linear, bond E* 0.05-5 MPa log) and this file's.
+TEST(ParameterSpace, ExactRoundTripFromTheUnitCube) {
+  const ParameterSpace main_job({{"m.mu", "mu", io::Dim::Dimensionless, 0.1, 1.0, 0.5, Scale::linear},
+                                 {"m.Eb", "Eb", io::Dim::Pressure, 0.05e6, 5e6, 0.35e6, Scale::log}});
+  std::mt19937_64 rng(20261224);
+  std::uniform_real_distribution<double> uniform(0.0, 1.0);
+  for (const ParameterSpace& s : {space(), main_job}) {
+    int plain_misses = 0, exact_misses = 0;
+    for (int k = 0; k < 20000; ++k) {
+      // Points all over the cube, and within a few ulps of its faces.
+      std::vector<double> u{uniform(rng), uniform(rng)};
+      if (k % 10 == 0) u[1] = 1e-12 * uniform(rng);
+      if (k % 10 == 1) u[1] = 1 - 1e-12 * uniform(rng);
+      const Point x = s.from_unit(u);
+      plain_misses += s.from_unit(s.to_unit(x)) != x;
+      exact_misses += s.from_unit(s.to_unit_exact(x)) != x;
+    }
+    EXPECT_GT(plain_misses, 0) << "to_unit alone round-trips every point: nothing to show";
+    EXPECT_EQ(exact_misses, 0) << "to_unit_exact missed " << exact_misses << " of 20000 ("
+                               << plain_misses << " for to_unit)";
+    std::printf("round trips that change bits: to_unit %d, to_unit_exact %d of 20000\n",
+                plain_misses, exact_misses);
+  }
+  // A point no unit coordinate maps to (between two of from_unit's images) keeps to_unit's.
+  const ParameterSpace s = space();
+  const Point x{0.3, 3.3e7};
+  EXPECT_EQ(s.to_unit_exact(x).size(), 2u);
+  EXPECT_NEAR(s.to_unit_exact(x)[1], s.to_unit(x)[1], 1e-15);
 }
 
 TEST(ParameterSpace, ClipsEveryPointToItsBounds) {

@@ -222,6 +222,51 @@ TEST(TwinExperiment, TheStartIsOneEvaluation) {
   EXPECT_EQ(at_start, 1u) << "the start was run " << at_start << " times";
 }
 
+// A global stage hands its best point to Ceres at unit coordinates that map back to its bits
+// (ParameterSpace::to_unit_exact), so Ceres' first point is that evaluation, from the cache,
+// not a second run a few ulps away (as it was until session 27). Reference: the count of model
+// runs within 1e-12 of the hand-off point.
+TEST(TwinExperiment, TheGlobalStagesBestIsOneEvaluation) {
+  CalibrationConfig c = main_job_shaped_config(80);
+  // A start away from the twin's truth, so that the global stage finds a better point.
+  c.space = ParameterSpace(std::vector<Parameter>{
+      {c.space[0].path, "mu", io::Dim::Dimensionless, 0.1, 1.0, 0.9, Scale::linear},
+      {c.space[1].path, "Eb", io::Dim::Pressure, 0.05e6, 5e6, 3e6, Scale::log}});
+  c.optimizer.global_stage = "direct_l";
+  c.optimizer.global_evaluations = 20;
+  const BatchModel inner = fake_model(0.002);
+  std::mutex m;
+  std::vector<Point> runs;
+  const BatchModel recording = [&](const std::vector<ModelInput>& in) {
+    {
+      std::lock_guard<std::mutex> lock(m);
+      for (const auto& i : in)
+        runs.push_back({i.values.at(c.space[0].path), i.values.at(c.space[1].path)});
+    }
+    return inner(in);
+  };
+  Objective obj(c.space, test::twin_target(), {}, recording, twin_options(80));
+  // The hand-off point: the best evaluation of the start and the global stage.
+  Point best;
+  double best_objective = 0;
+  obj.set_observer([&](const Evaluation& e, bool) {
+    if ((e.stage == "start" || e.stage == "direct_l") && e.ok &&
+        (best.empty() || e.objective < best_objective))
+      best = e.x, best_objective = e.objective;
+  });
+  const CalibrationResult r = run_calibration(obj, c);
+  ASSERT_TRUE(r.ok);
+  ASSERT_EQ(r.stages.size(), 2u);
+  ASSERT_FALSE(best.empty());
+  const Point handoff = best;
+  ASSERT_NE(c.space.from_unit(c.space.to_unit(handoff)), handoff)
+      << "the plain round trip keeps the hand-off point's bits: the test would show nothing";
+  std::size_t near = 0;
+  for (const Point& x : runs)
+    near += std::abs(x[0] / handoff[0] - 1) < 1e-12 && std::abs(x[1] / handoff[1] - 1) < 1e-12;
+  EXPECT_EQ(near, 1u) << "the global stage's best point was run " << near << " times";
+}
+
 // The noise-floor rule on the steps it was made for (Ceres' IterationSummary values, printed
 // from the runs of session 26). Reference: what the later path of each run found.
 TEST(NoiseFloor, StopsOnANoiseStepAndNotOnAMissedPromise) {

@@ -20,8 +20,9 @@ struct StageResult {
 
 // Ceres trust-region Levenberg-Marquardt, bounds [0, 1] per unit coordinate, Jacobian by central
 // differences of step options.fd_step (one-sided at a bound) evaluated as one batch with the
-// central point.
-StageResult run_ceres_stage(Objective& objective, const Point& start,
+// central point. The start is in unit coordinates (ParameterSpace::to_unit or to_unit_exact):
+// the stage's path depends on those bits, not only on the physical point they map to.
+StageResult run_ceres_stage(Objective& objective, const std::vector<double>& unit_start,
                             const OptimizerOptions& options);
 
 // The Ceres stage's noise-floor stop, for a rejected step: the reason to stop, or "" to go on.
@@ -45,9 +46,11 @@ struct RejectedStep {
 };
 std::string noise_floor_reached(const RejectedStep& step, double tolerance);  // tolerance 0: never
 
-// NLopt, method bobyqa | sbplx | crs2 | direct_l, at most max_points points.
-StageResult run_nlopt_stage(Objective& objective, const Point& start, const std::string& method,
-                            long max_points, const OptimizerOptions& options, long seed);
+// NLopt, method bobyqa | sbplx | crs2 | direct_l, at most max_points points, from a start in
+// unit coordinates (as run_ceres_stage).
+StageResult run_nlopt_stage(Objective& objective, const std::vector<double>& unit_start,
+                            const std::string& method, long max_points,
+                            const OptimizerOptions& options, long seed);
 
 // The central-difference Jacobian of the residuals with respect to the unit coordinates at x,
 // row-major (residuals x parameters), computed as one batch (counted against the budget only

@@ -41,6 +41,11 @@ class ParameterSpace {
   // Physical <-> unit cube. Both clip to the bounds first, so no point outside them escapes.
   std::vector<double> to_unit(const Point& physical) const;
   Point from_unit(const std::vector<double>& unit) const;
+  // to_unit, made exact where it can be: per coordinate, the nearest of the 64 doubles on
+  // either side of to_unit's value that from_unit maps back to the point's own bits, else
+  // to_unit's value. A point that came out of from_unit thus goes back to unit coordinates it
+  // comes out of again (one an optimizer found, handed to the next stage: run once, not twice).
+  std::vector<double> to_unit_exact(const Point& physical) const;
   Point clip(const Point& physical) const;
   Point start() const;
 
@@ -52,6 +57,7 @@ class ParameterSpace {
   std::string scene_text(std::size_t i, double value) const;
 
  private:
+  double from_unit_at(std::size_t i, double unit) const;  // from_unit of one coordinate
   std::vector<Parameter> parameters_;
 };
 
