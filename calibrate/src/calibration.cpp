@@ -139,8 +139,8 @@ CalibrationResult run_calibration(Objective& objective, const CalibrationConfig&
     result.stages.push_back(
         run_nlopt_stage(objective, u, opt.global_stage, opt.global_evaluations, opt, seed));
     // The next stage starts at the best point seen, at unit coordinates that map back to its
-    // own bits: its first evaluation is then that point's, from the cache (until session 27
-    // it was a new evaluation of a point a few ulps away).
+    // own bits: its first evaluation is then that point's, from the cache (until session 27,
+    // for the 16-19 % of points to_unit does not round-trip, a new evaluation a few ulps away).
     if (objective.best()) u = space.to_unit_exact(objective.best()->x);
   }
   if (!objective.budget_exhausted() && opt.method != "none") {

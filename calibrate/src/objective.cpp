@@ -51,13 +51,9 @@ void Objective::consider_best(const Evaluation& e) {
 
 void Objective::set_fidelity(const std::string& fidelity) {
   options_.fidelity = fidelity;
+  // best() starts again with the points asked for at the new fidelity: the cache may hold
+  // later points of a resumed run's log, which its path has not reached yet.
   has_best_ = false;
-  // In index order, so that ties go as they went when the evaluations were made.
-  std::vector<const Evaluation*> cached;
-  for (const auto& [key, e] : cache_) cached.push_back(&e);
-  std::sort(cached.begin(), cached.end(),
-            [](const Evaluation* a, const Evaluation* b) { return a->index < b->index; });
-  for (const Evaluation* e : cached) consider_best(*e);
 }
 
 void Objective::prefill(const std::vector<Evaluation>& evaluations) {
@@ -65,8 +61,11 @@ void Objective::prefill(const std::vector<Evaluation>& evaluations) {
     cache_[evaluation_key(e.x, e.fidelity, e.seed)] = e;
     next_index_ = std::max(next_index_, e.index + 1);
     dem_runs_ += e.macro.dem_runs;
-    consider_best(e);
   }
+  // Not best(): it follows the points as they are asked for again (run_batch), so that it is
+  // at every step what it was in the uninterrupted run. Set from the whole log, a global
+  // stage would hand a later stage's best point to the next stage (session 27's review).
+
   // The budget is not charged here: a resumed run replays the optimizer from the start, and
   // each point is charged when it is first asked for (logged or not), as in the uninterrupted
   // run. So both have the same budget left at every step and take the same path; the replayed
@@ -173,7 +172,6 @@ std::vector<Evaluation> Objective::run_batch(const std::vector<Point>& points,
       const Evaluation& e = *done[m];
       ++model_evaluations_;
       dem_runs_ += e.macro.dem_runs;
-      consider_best(e);  // in input order, whatever the completion order
       cache_[keys[todo[m]]] = e;
     }
     if (log_ && !fresh.empty()) log_->append(fresh);
@@ -183,6 +181,8 @@ std::vector<Evaluation> Objective::run_batch(const std::vector<Point>& points,
     const bool was_new = pending.count(keys[k]) && pending[keys[k]] == k;
     // Each distinct point is charged once per process (Ceres re-asking a point is free).
     if (count && charged_.insert(keys[k]).second) ++points_asked_;
+    // In input order, whatever the completion order; cached points too (a resumed run's).
+    consider_best(out[k]);
     if (observer_) observer_(out[k], !was_new);
   }
   return out;

@@ -60,6 +60,7 @@ double ParameterSpace::from_unit_at(std::size_t i, double unit) const {
   const double u = std::isfinite(unit) ? std::clamp(unit, 0.0, 1.0) : 0.5;
   const double x = p.scale == Scale::linear ? p.lower + u * (p.upper - p.lower)
                                             : p.lower * std::exp(u * std::log(p.upper / p.lower));
+  if (!std::isfinite(x)) return p.start;  // as clip(): only bounds that overflow give one
   return std::clamp(x, p.lower, p.upper);
 }
 

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
 #include <set>
 
@@ -285,6 +286,52 @@ TEST(Objective, KillAndRestartResumesWithoutRepeatingEvaluations) {
     for (const auto& e : ev)
       EXPECT_TRUE(keys.insert(evaluation_key(e.x, e.fidelity, e.seed)).second);
   }
+}
+
+// A run resumed from its whole log replays the uninterrupted path exactly, with a global stage
+// too: best() follows the points as they are asked for again, not the whole log, so the global
+// stage hands the next stage the point it handed over the first time. Reference: the
+// uninterrupted run; the resumed one must run the model 0 times and end at the same bits.
+// (Until session 27 prefill set best() from the whole log: the hand-off was Ceres' best point,
+// and the resumed run went a new way.)
+TEST(Objective, AResumeFromTheWholeLogReplaysAGlobalStagesPath) {
+  const std::string dir = temp_dir("resume_global");
+  CalibrationConfig c = config("ceres", 80);
+  c.optimizer.global_stage = "direct_l";
+  c.optimizer.global_evaluations = 20;
+  const auto run = [&](long* calls) {
+    auto fake = std::make_shared<FakeModel>(FakeModelOptions{.noise = 0.002, .failure = {}});
+    Objective obj(c.space, test::twin_target(), {}, as_batch_model(fake), options(80));
+    const std::string path = dir + "/log.h5";
+    auto log = std::make_shared<EvaluationLog>(path, header(obj));
+    if (std::filesystem::exists(path)) {
+      const auto previous = read_evaluation_log(path, header(obj));
+      log->append(previous);
+      obj.prefill(previous);
+    }
+    obj.set_log(log);
+    const CalibrationResult r = run_calibration(obj, c);
+    *calls = fake->calls();
+    return r;
+  };
+  long calls_first = 0, calls_resumed = 0;
+  const CalibrationResult first = run(&calls_first), resumed = run(&calls_resumed);
+  std::filesystem::remove_all(dir);
+  ASSERT_TRUE(first.ok);
+  ASSERT_EQ(first.stages.size(), 2u);
+  EXPECT_GT(calls_first, 0);
+  EXPECT_EQ(calls_resumed, 0) << "the resumed run left the uninterrupted run's path";
+  EXPECT_EQ(resumed.best.x, first.best.x);
+  EXPECT_EQ(resumed.chi2, first.chi2);
+  ASSERT_EQ(resumed.parameters.size(), first.parameters.size());
+  for (std::size_t i = 0; i < first.parameters.size(); ++i)
+    EXPECT_EQ(std::isnan(resumed.parameters[i].std_error)
+                  ? std::isnan(first.parameters[i].std_error)
+                  : resumed.parameters[i].std_error == first.parameters[i].std_error,
+              true)
+        << first.parameters[i].name;
+  EXPECT_EQ(resumed.stages[0].points, first.stages[0].points);
+  EXPECT_EQ(resumed.stages[1].points, first.stages[1].points);
 }
 
 // Reference: the header the log was written with. A log may be resumed only under the same

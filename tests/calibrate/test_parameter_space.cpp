@@ -55,11 +55,12 @@ TEST(ParameterSpace, ExactRoundTripFromTheUnitCube) {
     std::printf("round trips that change bits: to_unit %d, to_unit_exact %d of 20000\n",
                 plain_misses, exact_misses);
   }
-  // A point no unit coordinate maps to (between two of from_unit's images) keeps to_unit's.
+  // A point no unit coordinate maps to keeps to_unit's value, bit for bit. On the log scale
+  // one step of u moves x by about 7 of its doubles, so most doubles are such points.
   const ParameterSpace s = space();
-  const Point x{0.3, 3.3e7};
-  EXPECT_EQ(s.to_unit_exact(x).size(), 2u);
-  EXPECT_NEAR(s.to_unit_exact(x)[1], s.to_unit(x)[1], 1e-15);
+  Point x{0.3, 3.3e7};
+  while (s.from_unit(s.to_unit_exact(x))[1] == x[1]) x[1] = std::nextafter(x[1], 1e9);
+  EXPECT_EQ(s.to_unit_exact(x)[1], s.to_unit(x)[1]);
 }
 
 TEST(ParameterSpace, ClipsEveryPointToItsBounds) {

@@ -265,6 +265,16 @@ TEST(TwinExperiment, TheGlobalStagesBestIsOneEvaluation) {
   for (const Point& x : runs)
     near += std::abs(x[0] / handoff[0] - 1) < 1e-12 && std::abs(x[1] / handoff[1] - 1) < 1e-12;
   EXPECT_EQ(near, 1u) << "the global stage's best point was run " << near << " times";
+  // And Ceres started there: its first Jacobian's stencil (jacobian.cpp) around the hand-off.
+  ASSERT_NE(handoff, c.space.from_unit(c.space.to_unit(c.space.start())))
+      << "the global stage found nothing better than the start: the test would show nothing";
+  std::vector<double> up = c.space.to_unit(handoff);
+  up[0] = std::min(1.0, up[0] + c.optimizer.fd_step);
+  const Point stencil = c.space.from_unit(up);
+  std::size_t at_stencil = 0;
+  for (const Point& x : runs)
+    at_stencil += std::abs(x[0] / stencil[0] - 1) < 1e-12 && std::abs(x[1] / stencil[1] - 1) < 1e-12;
+  EXPECT_EQ(at_stencil, 1u) << "Ceres did not start at the global stage's best point";
 }
 
 // The noise-floor rule on the steps it was made for (Ceres' IterationSummary values, printed

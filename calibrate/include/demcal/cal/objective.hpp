@@ -58,7 +58,7 @@ class Objective {
   }
 
   // Evaluates at another fidelity from now on (the refine stage): the cache keeps both, and
-  // best() becomes the best cached evaluation at the new fidelity and the objective's seed.
+  // best() starts again, with the points asked for from now on at the new fidelity.
   void set_fidelity(const std::string& fidelity);
 
   bool budget_exhausted() const;
@@ -68,7 +68,8 @@ class Objective {
   double elapsed_seconds() const;
   double seconds_left() const { return options_.max_wall_seconds - elapsed_seconds(); }
 
-  // The best ok evaluation at the objective's seed (lowest sum of squares), if any.
+  // The best ok evaluation at the objective's seed and fidelity (lowest sum of squares) of the
+  // points asked for so far, cached or new; if any.
   const Evaluation* best() const { return has_best_ ? &best_ : nullptr; }
 
   const ParameterSpace& space() const { return space_; }
