@@ -3,16 +3,13 @@
 // to <out>/log.h5 (resuming from it), and writes summary.yaml and report.md; then, unless
 // --no-report, reruns the fitted point with cycles into <out>/best and writes the plotted
 // report <out>/report/index.html (io/report_runner; a missing matplotlib only warns).
-#include <signal.h>
 #include <unistd.h>
 
-#include <cerrno>
 // Under mpirun the runs of each batch are spread over the ranks; rank 0 alone runs the
 // optimizer and writes.
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <map>
 #include <string>
@@ -93,43 +90,17 @@ std::string point_text(const cal::ParameterSpace& space, const cal::Point& x) {
   return s;
 }
 
-// Whether the process that named a temp file may still write it. A zombie cannot: a killed
-// run's report child stays one until init reaps it, which can take longer than a restart.
-bool writer_alive(long pid) {
-  if (::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH) return false;
-  std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
-  std::string line;
-  if (!std::getline(stat, line)) return true;  // no /proc: trust kill()
-  const auto name_end = line.rfind(')');       // "pid (name) state ..."
-  return !(name_end != std::string::npos && name_end + 2 < line.size() &&
-           line[name_end + 2] == 'Z');
-}
-
-// Temp files (NAME.tmp.<pid>) that a killed run left in `dir` and the folders calibrate writes
-// below it (the report's figures and page, the fitted point's rerun): their writer is gone,
-// and the complete file under NAME is the previous one. Removing them keeps a resumed --out
-// clean. A writer still alive (a killed run's report child, which can outlive it) keeps its
-// files. PIDs are this host's: a run directory shared with another host is not supported.
+// Temp files (io::temp_path's names) that a killed run left in `dir` and the folders calibrate
+// writes below it (the report's figures and page, the fitted point's rerun): their writer is
+// gone, and the complete file under NAME is the previous one. Removing them keeps a resumed
+// --out clean. A writer still alive (a killed run's report child, which can outlive it) keeps
+// its files.
 void remove_stale_temp_files(const std::string& dir) {
-  for (const fs::path& d : {fs::path(dir), fs::path(dir) / "report", fs::path(dir) / "best",
-                           fs::path(dir) / "best" / "report"}) {
-    std::error_code ec;
-    for (fs::directory_iterator it(d, ec), end; !ec && it != end; it.increment(ec)) {
-      const std::string name = it->path().filename().string();
-      const auto at = name.rfind(".tmp.");
-      if (at == std::string::npos || !it->is_regular_file(ec)) continue;
-      const std::string pid_text = name.substr(at + 5);
-      if (pid_text.empty() || pid_text.size() > 9 ||
-          pid_text.find_first_not_of("0123456789") != std::string::npos)
-        continue;
-      const long pid = std::stol(pid_text);
-      if (pid == ::getpid() || !writer_alive(pid)) {
-        std::error_code rm;
-        if (fs::remove(it->path(), rm))
-          std::cout << "removed " << it->path().string() << " (left by an interrupted run)\n";
-      }
-    }
-  }
+  const fs::path d(dir);
+  for (const std::string& path : io::remove_stale_temp_files(
+           {d.string(), (d / "report").string(), (d / "best").string(),
+            (d / "best" / "report").string()}))
+    std::cout << "removed " << path << " (left by an interrupted run)\n";
 }
 
 int run(int argc, char** argv, ens::Executor& executor) {

@@ -2,6 +2,7 @@
 #include "demcal/io/atomic_file.hpp"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -23,8 +24,49 @@ namespace {
 
 }  // namespace
 
+std::string temp_path(const std::string& path) {
+  return path + ".tmp." + std::to_string(::getpid());
+}
+
+long temp_file_writer(const std::string& filename) {
+  const auto at = filename.rfind(".tmp.");
+  if (at == std::string::npos) return -1;
+  const std::string pid = filename.substr(at + 5);
+  if (pid.empty() || pid.size() > 9 || pid.find_first_not_of("0123456789") != std::string::npos)
+    return -1;
+  return std::stol(pid);
+}
+
+bool process_alive(long pid) {
+  if (::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH) return false;
+  std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
+  std::string line;
+  if (!std::getline(stat, line)) return true;  // no /proc: trust kill()
+  const auto name_end = line.rfind(')');       // "pid (name) state ..."
+  return !(name_end != std::string::npos && name_end + 2 < line.size() &&
+           line[name_end + 2] == 'Z');
+}
+
+std::vector<std::string> remove_stale_temp_files(const std::vector<std::string>& dirs) {
+  namespace fs = std::filesystem;
+  std::vector<std::string> removed;
+  for (const std::string& d : dirs) {
+    std::error_code ec;
+    for (fs::directory_iterator it(d, ec), end; !ec && it != end; it.increment(ec)) {
+      const long pid = temp_file_writer(it->path().filename().string());
+      std::error_code type;
+      if (pid < 0 || !it->is_regular_file(type)) continue;
+      if (pid == ::getpid() || !process_alive(pid)) {
+        std::error_code rm;
+        if (fs::remove(it->path(), rm)) removed.push_back(it->path().string());
+      }
+    }
+  }
+  return removed;
+}
+
 void write_text_atomic(const std::string& path, const std::string& text) {
-  const std::string temp = path + ".tmp." + std::to_string(::getpid());
+  const std::string temp = temp_path(path);
   int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd < 0) fail(path, "cannot create temporary file \"" + temp + "\"", errno);
   const char* data = text.data();

@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "demcal/io/atomic_file.hpp"
 #include "demcal/io/io_error.hpp"
 
 namespace demcal::io {
@@ -197,7 +198,7 @@ void fsync_path(const std::string& path, int flags) {
 // H5Writer
 
 H5Writer::H5Writer(std::string path)
-    : path_(std::move(path)), temp_path_(path_ + ".tmp." + std::to_string(::getpid())) {
+    : path_(std::move(path)), temp_path_(io::temp_path(path_)) {
   silence_hdf5_errors();
   Handle fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
   // STRONG: closing the file closes every object still open in it, so commit never renames a

@@ -2,10 +2,12 @@
 // final name, no temp file is left, and failures name the path and the system's reason.
 #include <gtest/gtest.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
+#include <set>
 
 #include "demcal/io/atomic_file.hpp"
 #include "demcal/io/exit_code.hpp"
@@ -71,6 +73,46 @@ TEST(AtomicFile, UnwritableDirectoryThrowsWithPath) {
   }
   EXPECT_THROW(ensure_directory(locked), std::runtime_error);
   ::chmod(locked.c_str(), 0700);
+}
+
+// A restart removes the temp files of writers that are gone (exited, or zombies not yet reaped)
+// and of its own pid, and keeps a live writer's, every other name, and folders. Reference: which
+// processes the test itself made dead, zombie or alive (pid 1).
+TEST(AtomicFile, StaleTempFilesOfGoneWritersAreRemoved) {
+  EXPECT_EQ(temp_file_writer(fs::path(temp_path("/x/report.md")).filename().string()), ::getpid());
+  EXPECT_EQ(temp_file_writer("a.png.tmp.12345678901"), -1);  // more than 9 digits
+  EXPECT_EQ(temp_file_writer("a.png.tmp.12x"), -1);
+  EXPECT_EQ(temp_file_writer("a.png"), -1);
+  const pid_t dead = ::fork();
+  if (dead == 0) ::_exit(0);
+  ASSERT_GT(dead, 0);
+  ASSERT_EQ(::waitpid(dead, nullptr, 0), dead);
+  const pid_t zombie = ::fork();  // exits, not reaped until the end of the test
+  if (zombie == 0) ::_exit(0);
+  ASSERT_GT(zombie, 0);
+  for (int k = 0; k < 200 && process_alive(zombie); ++k) ::usleep(5000);
+  ASSERT_FALSE(process_alive(zombie)) << "the child never became a zombie";
+  ASSERT_TRUE(process_alive(1));
+  ASSERT_TRUE(process_alive(::getpid()));
+
+  testing::TempDir tmp;
+  const auto touch = [&](const std::string& name) { std::ofstream(tmp.file(name)) << "x"; };
+  const std::string d = std::to_string(dead), z = std::to_string(zombie);
+  for (const std::string& name : std::vector<std::string>{
+           "a.txt.tmp." + d, "b.h5.tmp." + z, "c.md.tmp." + std::to_string(::getpid()),
+           "d.png.tmp.1", "e.txt", "f.tmp.12345678901"})
+    touch(name);
+  fs::create_directory(tmp.file("g.tmp." + d));
+  const std::vector<std::string> removed =
+      remove_stale_temp_files({tmp.path().string(), tmp.file("no_such_folder")});
+  ::waitpid(zombie, nullptr, 0);
+  std::set<std::string> left, gone;
+  for (const auto& e : fs::directory_iterator(tmp.path())) left.insert(e.path().filename());
+  for (const auto& p : removed) gone.insert(fs::path(p).filename());
+  EXPECT_EQ(gone, (std::set<std::string>{"a.txt.tmp." + d, "b.h5.tmp." + z,
+                                         "c.md.tmp." + std::to_string(::getpid())}));
+  EXPECT_EQ(left, (std::set<std::string>{"d.png.tmp.1", "e.txt", "f.tmp.12345678901",
+                                         "g.tmp." + d}));
 }
 
 TEST(AtomicFile, EnsureDirectory) {

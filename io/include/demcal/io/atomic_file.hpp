@@ -2,8 +2,26 @@
 // Whole-file text output that never leaves a half-written file under its final name, plus the
 // directory and whole-file read helpers that go with it. Binary HDF5 output is hdf5_file.hpp.
 #include <string>
+#include <vector>
 
 namespace demcal::io {
+
+// The temporary name every writer here uses for `path`: path + ".tmp.<pid>" (write_text_atomic,
+// H5Writer; the Python report's atomic.py follows the same rule).
+std::string temp_path(const std::string& path);
+
+// The pid in a temporary file's name (NAME.tmp.<pid>, at most 9 digits), or -1 for any other.
+long temp_file_writer(const std::string& filename);
+
+// Whether process `pid` may still write: alive and not a zombie. A killed run's child stays a
+// zombie until init reaps it, which can take longer than a restart. Without /proc, kill(0).
+bool process_alive(long pid);
+
+// Removes the temporary files (temp_path's names) directly in each of `dirs` whose writer is
+// gone, or is this process (a pid reused from an earlier run). Missing folders and unreadable
+// entries are skipped. Returns the paths removed. PIDs are this host's: a folder shared with
+// another host is not supported.
+std::vector<std::string> remove_stale_temp_files(const std::vector<std::string>& dirs);
 
 // Writes `text` to path + ".tmp.<pid>" in the same directory, flushes it to disk and renames
 // it onto `path`. Throws IoError (io_error.hpp) naming the path and the system's reason
