@@ -3,7 +3,6 @@
 // to <out>/log.h5 (resuming from it), and writes summary.yaml and report.md; then, unless
 // --no-report, reruns the fitted point with cycles into <out>/best and writes the plotted
 // report <out>/report/index.html (io/report_runner; a missing matplotlib only warns).
-#include <unistd.h>
 
 // Under mpirun the runs of each batch are spread over the ranks; rank 0 alone runs the
 // optimizer and writes.

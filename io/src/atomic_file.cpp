@@ -10,6 +10,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -32,19 +33,23 @@ long temp_file_writer(const std::string& filename) {
   const auto at = filename.rfind(".tmp.");
   if (at == std::string::npos) return -1;
   const std::string pid = filename.substr(at + 5);
-  if (pid.empty() || pid.size() > 9 || pid.find_first_not_of("0123456789") != std::string::npos)
+  if (pid.empty() || pid.size() > 9 || pid[0] == '0' ||
+      pid.find_first_not_of("0123456789") != std::string::npos)
     return -1;
   return std::stol(pid);
 }
 
 bool process_alive(long pid) {
+  // 0 and negative pids name process groups for kill(): never a writer.
+  if (pid <= 0 || pid > std::numeric_limits<pid_t>::max()) return false;
   if (::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH) return false;
   std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
   std::string line;
   if (!std::getline(stat, line)) return true;  // no /proc: trust kill()
   const auto name_end = line.rfind(')');       // "pid (name) state ..."
+  // Z: a zombie; X: dying.
   return !(name_end != std::string::npos && name_end + 2 < line.size() &&
-           line[name_end + 2] == 'Z');
+           (line[name_end + 2] == 'Z' || line[name_end + 2] == 'X'));
 }
 
 std::vector<std::string> remove_stale_temp_files(const std::vector<std::string>& dirs) {

@@ -1,5 +1,6 @@
-// write_text_atomic and ensure_directory against the file system: content lands whole under the
-// final name, no temp file is left, and failures name the path and the system's reason.
+// write_text_atomic, ensure_directory and the temp-file rule against the file system: content
+// lands whole under the final name, no temp file is left, failures name the path and the
+// system's reason, and a restart removes only the temp files whose writer is gone.
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
@@ -76,43 +77,67 @@ TEST(AtomicFile, UnwritableDirectoryThrowsWithPath) {
 }
 
 // A restart removes the temp files of writers that are gone (exited, or zombies not yet reaped)
-// and of its own pid, and keeps a live writer's, every other name, and folders. Reference: which
-// processes the test itself made dead, zombie or alive (pid 1).
+// and of its own pid, and keeps a live writer's, every other name, and folders. Reference: the
+// states of the three children the test makes: one reaped, one a zombie (waitid with WNOWAIT
+// says it has exited and leaves it unreaped), one alive, blocked on a pipe.
 TEST(AtomicFile, StaleTempFilesOfGoneWritersAreRemoved) {
   EXPECT_EQ(temp_file_writer(fs::path(temp_path("/x/report.md")).filename().string()), ::getpid());
   EXPECT_EQ(temp_file_writer("a.png.tmp.12345678901"), -1);  // more than 9 digits
   EXPECT_EQ(temp_file_writer("a.png.tmp.12x"), -1);
+  EXPECT_EQ(temp_file_writer("a.tmp.123.png"), -1);
+  EXPECT_EQ(temp_file_writer("a.png.tmp.0"), -1);    // pid 0 is not a process
+  EXPECT_EQ(temp_file_writer("a.png.tmp.0123"), -1);  // temp_path writes no leading zero
+  EXPECT_EQ(temp_file_writer("a.png.tmp."), -1);
   EXPECT_EQ(temp_file_writer("a.png"), -1);
+  EXPECT_FALSE(process_alive(0));
+  EXPECT_FALSE(process_alive(-1));
+
   const pid_t dead = ::fork();
   if (dead == 0) ::_exit(0);
   ASSERT_GT(dead, 0);
   ASSERT_EQ(::waitpid(dead, nullptr, 0), dead);
-  const pid_t zombie = ::fork();  // exits, not reaped until the end of the test
+  const pid_t zombie = ::fork();
   if (zombie == 0) ::_exit(0);
   ASSERT_GT(zombie, 0);
-  for (int k = 0; k < 200 && process_alive(zombie); ++k) ::usleep(5000);
-  ASSERT_FALSE(process_alive(zombie)) << "the child never became a zombie";
-  ASSERT_TRUE(process_alive(1));
-  ASSERT_TRUE(process_alive(::getpid()));
+  siginfo_t info{};
+  ASSERT_EQ(::waitid(P_PID, static_cast<id_t>(zombie), &info, WEXITED | WNOWAIT), 0);
+  int pipe_fd[2];
+  ASSERT_EQ(::pipe(pipe_fd), 0);
+  const pid_t alive = ::fork();
+  if (alive == 0) {
+    ::close(pipe_fd[1]);
+    char c;
+    while (::read(pipe_fd[0], &c, 1) > 0) {
+    }
+    ::_exit(0);
+  }
+  ASSERT_GT(alive, 0);
+  ::close(pipe_fd[0]);
+  EXPECT_FALSE(process_alive(dead));
+  EXPECT_FALSE(process_alive(zombie));
+  EXPECT_TRUE(process_alive(alive));
+  EXPECT_TRUE(process_alive(::getpid()));
 
   testing::TempDir tmp;
   const auto touch = [&](const std::string& name) { std::ofstream(tmp.file(name)) << "x"; };
-  const std::string d = std::to_string(dead), z = std::to_string(zombie);
+  const std::string d = std::to_string(dead), z = std::to_string(zombie),
+                    a = std::to_string(alive), own = std::to_string(::getpid());
   for (const std::string& name : std::vector<std::string>{
-           "a.txt.tmp." + d, "b.h5.tmp." + z, "c.md.tmp." + std::to_string(::getpid()),
-           "d.png.tmp.1", "e.txt", "f.tmp.12345678901"})
+           "a.txt.tmp." + d, "b.h5.tmp." + z, "c.md.tmp." + own, "d.png.tmp." + a, "e.txt",
+           "f.tmp.12345678901"})
     touch(name);
   fs::create_directory(tmp.file("g.tmp." + d));
   const std::vector<std::string> removed =
       remove_stale_temp_files({tmp.path().string(), tmp.file("no_such_folder")});
+  ::close(pipe_fd[1]);  // the live child ends
+  ::waitpid(alive, nullptr, 0);
   ::waitpid(zombie, nullptr, 0);
   std::set<std::string> left, gone;
   for (const auto& e : fs::directory_iterator(tmp.path())) left.insert(e.path().filename());
   for (const auto& p : removed) gone.insert(fs::path(p).filename());
-  EXPECT_EQ(gone, (std::set<std::string>{"a.txt.tmp." + d, "b.h5.tmp." + z,
-                                         "c.md.tmp." + std::to_string(::getpid())}));
-  EXPECT_EQ(left, (std::set<std::string>{"d.png.tmp.1", "e.txt", "f.tmp.12345678901",
-                                         "g.tmp." + d}));
+  EXPECT_EQ(gone, (std::set<std::string>{"a.txt.tmp." + d, "b.h5.tmp." + z, "c.md.tmp." + own}));
+  EXPECT_EQ(left,
+            (std::set<std::string>{"d.png.tmp." + a, "e.txt", "f.tmp.12345678901", "g.tmp." + d}));
 }
 
 TEST(AtomicFile, EnsureDirectory) {

@@ -10,17 +10,20 @@ namespace demcal::io {
 // H5Writer; the Python report's atomic.py follows the same rule).
 std::string temp_path(const std::string& path);
 
-// The pid in a temporary file's name (NAME.tmp.<pid>, at most 9 digits), or -1 for any other.
+// The pid in a temporary file's name (NAME.tmp.<pid>, 1-9 digits, no leading zero), or -1 for
+// any other name.
 long temp_file_writer(const std::string& filename);
 
-// Whether process `pid` may still write: alive and not a zombie. A killed run's child stays a
-// zombie until init reaps it, which can take longer than a restart. Without /proc, kill(0).
+// Whether process `pid` may still write: alive, not a zombie and not dying. A killed run's
+// child stays a zombie until init reaps it, which can take longer than a restart. Where
+// /proc/<pid>/stat cannot be read, kill(pid, 0) decides. False for pid <= 0.
 bool process_alive(long pid);
 
 // Removes the temporary files (temp_path's names) directly in each of `dirs` whose writer is
-// gone, or is this process (a pid reused from an earlier run). Missing folders and unreadable
-// entries are skipped. Returns the paths removed. PIDs are this host's: a folder shared with
-// another host is not supported.
+// gone, or is this process (a pid reused from an earlier run): so call it before this process
+// opens a writer there. A missing folder is skipped, and so is an entry whose type cannot be
+// read; an error while listing a folder ends that folder's scan. Returns the paths removed.
+// PIDs are this host's: a folder shared with another host is not supported.
 std::vector<std::string> remove_stale_temp_files(const std::vector<std::string>& dirs);
 
 // Writes `text` to path + ".tmp.<pid>" in the same directory, flushes it to disk and renames
