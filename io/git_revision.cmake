@@ -3,7 +3,10 @@
 # tree with uncommitted changes to tracked files. When some of them are to the build's own
 # sources (C++, CMake), "+dirty.<8 hex>" adds a hash of that diff, so two different uncommitted
 # builds at one commit do not share a version line (calibrate resumes a log only from its own);
-# plain "+dirty" then says the code is the commit's. "unknown": a tree without git.
+# plain "+dirty" then says the code is the commit's. Untracked code files (not ignored) count
+# too, by name and content: a new source file not yet committed is part of the build.
+# "unknown": a tree without git.
+set(code_patterns "*.cpp" "*.hpp" "*.h" "*.cmake" "*CMakeLists.txt" "CMakePresets.json")
 execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${SRC}
                 OUTPUT_VARIABLE rev OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
 if(NOT rev)
@@ -11,11 +14,20 @@ if(NOT rev)
 else()
   execute_process(COMMAND git status --porcelain --untracked-files=no WORKING_DIRECTORY ${SRC}
                   OUTPUT_VARIABLE changes OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-  if(changes)
+  execute_process(COMMAND git ls-files --others --exclude-standard -- ${code_patterns}
+                  WORKING_DIRECTORY ${SRC} OUTPUT_VARIABLE untracked
+                  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+  if(changes OR untracked)
     string(APPEND rev "+dirty")
-    execute_process(COMMAND git diff HEAD -- "*.cpp" "*.hpp" "*.h" "*.cmake" "*CMakeLists.txt"
-                            "CMakePresets.json"
+    execute_process(COMMAND git diff HEAD -- ${code_patterns}
                     WORKING_DIRECTORY ${SRC} OUTPUT_VARIABLE code_diff ERROR_QUIET)
+    if(untracked)
+      string(REPLACE "\n" ";" untracked_files "${untracked}")
+      foreach(f IN LISTS untracked_files)
+        file(READ "${SRC}/${f}" content)
+        string(APPEND code_diff "untracked ${f}\n${content}")
+      endforeach()
+    endif()
     if(code_diff)
       string(SHA1 code_hash "${code_diff}")
       string(SUBSTRING "${code_hash}" 0 8 code_hash)
