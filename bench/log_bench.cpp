@@ -20,7 +20,8 @@ int main(int argc, char** argv) {
   h.target = "bench";
   h.parameter_paths = {"materials.ball_ball.friction", "materials.ball_ball.bond.effective_modulus",
                        "specimen.porosity"};
-  for (int k = 0; k < 10; ++k) h.residual_names.push_back("r" + std::to_string(k));
+  // Not "r" + std::to_string(k): GCC 12 warns on it with a false -Wrestrict (GCC bug 105651).
+  for (int k = 0; k < 10; ++k) h.residual_names.push_back(std::string("r").append(std::to_string(k)));
   h.n_tests = 5;
   h.input_yaml = std::string(3000, '#');  // about the size of a config plus its target
   for (int n : {10, 100, 300, 1000}) {
