@@ -86,8 +86,8 @@ void GuardMonitor::check_servos(const World& w) {
       servo_was_on_[k] = 0;
       continue;
     }
-    const double err =
-        std::abs(stress - s.target_stress) / std::max(std::abs(s.target_stress), 1.0);
+    const double goal = std::isnan(s.guard_stress) ? s.target_stress : s.guard_stress;
+    const double err = std::abs(stress - goal) / std::max(std::abs(goal), 1.0);
     // A servo just switched on counts from the step before (its first off-target step is 1).
     if (!servo_was_on_[k]) servo_ok_step_[k] = w.step_count() - 1;
     if (err <= s.tolerance) servo_ok_step_[k] = w.step_count();
@@ -96,7 +96,9 @@ void GuardMonitor::check_servos(const World& w) {
       std::ostringstream m;
       m << "servo of " << wall_name(w, k) << " did not converge " << where(w) << ": its stress "
         << stress << " Pa has been more than " << 100 * s.tolerance << " % from the target "
-        << s.target_stress << " Pa for " << s.max_steps_off
+        << goal << " Pa";
+      if (goal != s.target_stress) m << " (the servo's setpoint now " << s.target_stress << " Pa)";
+      m << " for " << s.max_steps_off
         << " steps; raise the servo gain or its speed cap (now " << s.gain_factor << " and "
         << s.max_speed << " m/s), or check that the target can be reached";
       throw DemError(DemError::Kind::Servo, m.str());

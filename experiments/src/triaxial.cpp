@@ -201,6 +201,9 @@ TriaxialResult run_triaxial(const Scene& scene, const TriaxialRequest& req,
     w.cylinder->servo.tolerance = 0.1;
     w.cylinder->servo.max_steps_off =
         std::max(20000L, static_cast<long>(0.01 / (eps_dot * w.dt())));
+    // Against sigma_3 itself: the integral action below shifts the setpoint by the standing
+    // error the proportional law needs (19 % at full scale and 0.2 MPa), which is no fault.
+    w.cylinder->servo.guard_stress = sigma_3;
     // Speed changes at the loops: at once, or at the acceleration that takes the platens from
     // rest to the shearing speed while they would shear cycle_ramp_strain at it.
     const double ramp_accel =

@@ -150,6 +150,27 @@ TEST(Guards, ServoThatDoesNotConvergeNamesTheWallAndTarget) {
   expect_contains(m, "raise the servo gain or its speed cap (now 0.5 and 1e-06 m/s)");
 }
 
+// A setpoint shifted by the caller's integral action is not a wall off its stress: with
+// guard_stress at the wall's goal the guard measures against that goal. Reference: the same
+// stuck wall, whose stress stays 0 (no contact) while the goal is 1e5 Pa, stops the run; a
+// wall at rest on its goal with a setpoint 30 % off does not.
+TEST(Guards, ServoIsHeldToItsGoalNotToAShiftedSetpoint) {
+  World stuck = stuck_servo(500);
+  stuck.planes[0].servo.target_stress = 1.3e5;  // the setpoint, shifted
+  stuck.planes[0].servo.guard_stress = 1e5;     // the goal
+  const DemError e = run_until_error(stuck, 2000);
+  EXPECT_EQ(e.kind(), DemError::Kind::Servo);
+  expect_contains(e.what(), "from the target 100000 Pa (the servo's setpoint now 130000 Pa)");
+  // No stress at all on this wall (the ball is out of reach): a goal of 0 is met, whatever the
+  // setpoint says; without guard_stress the same wall stops, 100 % off its setpoint.
+  World held = stuck_servo(500);
+  held.planes[0].servo.target_stress = 1e5;
+  held.planes[0].servo.guard_stress = 0.0;
+  EXPECT_NO_THROW(held.step(2000));
+  World unheld = stuck_servo(500);
+  EXPECT_EQ(run_until_error(unheld, 2000).kind(), DemError::Kind::Servo);
+}
+
 // Each guard on two threads, against the same scene on one (the reference): a guard must stop
 // the run at the same step, with the same message, and leave the same state. (Session 25
 // tried running many steps in one parallel region with the guards inside it; with the

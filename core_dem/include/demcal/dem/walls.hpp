@@ -2,6 +2,7 @@
 // (the lateral membrane), each with its contact law, prescribed motion or servo control.
 #pragma once
 
+#include <limits>
 #include <optional>
 
 #include "demcal/dem/contact_law.hpp"
@@ -20,6 +21,12 @@ struct Servo {
   // from the target for more than `max_steps_off` consecutive steps; 0 turns it off.
   double tolerance = 0.05;
   long max_steps_off = 0;
+  // The stress the guard holds the wall to; NaN: target_stress. A caller whose own integral
+  // action shifts target_stress (the triaxial test's lateral servo while shearing) puts its
+  // real goal here, so that the setpoint's standing shift is not taken for a wall off its
+  // stress (until session 27 a full-scale test at 0.2 MPa stopped so, with sigma_3 held
+  // within 0.2 %).
+  double guard_stress = std::numeric_limits<double>::quiet_NaN();
 };
 
 struct PlaneWall {
