@@ -50,6 +50,27 @@ LogHeader header(const Objective& o) {
   return h;
 }
 
+// Runs calibration `c` on the fake model with its log at dir/log.h5, resuming from that log
+// when it exists, as calibrate does. *calls: the model's runs. Returns the result and the
+// number of evaluations the log then holds.
+std::pair<CalibrationResult, std::size_t> run_with_log(const std::string& dir,
+                                                       const CalibrationConfig& c, long budget,
+                                                       long* calls) {
+  auto fake = std::make_shared<FakeModel>(FakeModelOptions{.noise = 0.002, .failure = {}});
+  Objective obj(c.space, test::twin_target(), {}, as_batch_model(fake), options(budget));
+  const std::string path = dir + "/log.h5";
+  auto log = std::make_shared<EvaluationLog>(path, header(obj));
+  if (std::filesystem::exists(path)) {
+    const auto previous = read_evaluation_log(path, header(obj));
+    log->append(previous);
+    obj.prefill(previous);
+  }
+  obj.set_log(log);
+  CalibrationResult res = run_calibration(obj, c);
+  *calls = fake->calls();
+  return {std::move(res), log->evaluations().size()};
+}
+
 }  // namespace
 
 TEST(Objective, CacheReturnsIdenticalValues) {
@@ -242,20 +263,7 @@ TEST(Objective, KillAndRestartResumesWithoutRepeatingEvaluations) {
   for (const char* method : {"ceres", "bobyqa"}) {
     const std::string dir = temp_dir(std::string("resume_") + method);
     const auto run = [&](long budget, long* calls) {
-      auto fake = std::make_shared<FakeModel>(FakeModelOptions{.noise = 0.002, .failure = {}});
-      Objective obj(test::twin_space(), test::twin_target(), {}, as_batch_model(fake),
-                    options(budget));
-      const std::string path = dir + "/log.h5";
-      auto log = std::make_shared<EvaluationLog>(path, header(obj));
-      if (std::filesystem::exists(path)) {
-        const auto previous = read_evaluation_log(path, header(obj));
-        log->append(previous);
-        obj.prefill(previous);
-      }
-      obj.set_log(log);
-      const auto res = run_calibration(obj, config(method, budget));
-      *calls = fake->calls();
-      return std::make_pair(res, log->evaluations().size());
+      return run_with_log(dir, config(method, budget), budget, calls);
     };
     long calls_short = 0, calls_resumed = 0, calls_full = 0;
     const auto [short_res, logged_short] = run(12, &calls_short);
@@ -299,21 +307,7 @@ TEST(Objective, AResumeFromTheWholeLogReplaysAGlobalStagesPath) {
   CalibrationConfig c = config("ceres", 80);
   c.optimizer.global_stage = "direct_l";
   c.optimizer.global_evaluations = 20;
-  const auto run = [&](long* calls) {
-    auto fake = std::make_shared<FakeModel>(FakeModelOptions{.noise = 0.002, .failure = {}});
-    Objective obj(c.space, test::twin_target(), {}, as_batch_model(fake), options(80));
-    const std::string path = dir + "/log.h5";
-    auto log = std::make_shared<EvaluationLog>(path, header(obj));
-    if (std::filesystem::exists(path)) {
-      const auto previous = read_evaluation_log(path, header(obj));
-      log->append(previous);
-      obj.prefill(previous);
-    }
-    obj.set_log(log);
-    const CalibrationResult r = run_calibration(obj, c);
-    *calls = fake->calls();
-    return r;
-  };
+  const auto run = [&](long* calls) { return run_with_log(dir, c, 80, calls).first; };
   long calls_first = 0, calls_resumed = 0;
   const CalibrationResult first = run(&calls_first), resumed = run(&calls_resumed);
   std::filesystem::remove_all(dir);

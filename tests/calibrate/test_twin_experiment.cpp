@@ -163,6 +163,33 @@ static CalibrationConfig main_job_shaped_config(long budget) {
   return c;
 }
 
+// Every point a model was run at, in the two parameters of main_job_shaped_config.
+struct RunRecord {
+  std::mutex m;
+  std::vector<Point> runs;
+  // How many runs were within 1e-12 (relative) of x in both parameters.
+  std::size_t near(const Point& x) {
+    std::lock_guard<std::mutex> lock(m);
+    std::size_t n = 0;
+    for (const Point& r : runs)
+      n += std::abs(r[0] / x[0] - 1) < 1e-12 && std::abs(r[1] / x[1] - 1) < 1e-12;
+    return n;
+  }
+};
+
+// The fake model with seed noise, recording into `record` every point it runs.
+static BatchModel recording_model(const ParameterSpace& space, double noise, RunRecord& record) {
+  const BatchModel inner = fake_model(noise);
+  return [inner, &space, &record](const std::vector<ModelInput>& in) {
+    {
+      std::lock_guard<std::mutex> lock(record.m);
+      for (const auto& i : in)
+        record.runs.push_back({i.values.at(space[0].path), i.values.at(space[1].path)});
+    }
+    return inner(in);
+  };
+}
+
 // Ceres stops at the objective's noise floor (ceres_stage.cpp): the first rejected step after an
 // accepted one, promised under 1 % of the objective and overturned by more than 10x that,
 // ends the solve. Shaped like the main job, with a twin target that has a misfit no parameters
@@ -203,22 +230,11 @@ TEST(TwinExperiment, TheStartIsOneEvaluation) {
   const Point start = c.space.start();
   ASSERT_NE(c.space.from_unit(c.space.to_unit(start))[1], start[1])
       << "the round trip keeps this start's bits: the test would show nothing";
-  const BatchModel inner = fake_model(0.002);
-  std::mutex m;
-  std::vector<Point> runs;  // every point the model was run at
-  const BatchModel recording = [&](const std::vector<ModelInput>& in) {
-    {
-      std::lock_guard<std::mutex> lock(m);
-      for (const auto& i : in)
-        runs.push_back({i.values.at(c.space[0].path), i.values.at(c.space[1].path)});
-    }
-    return inner(in);
-  };
-  Objective obj(c.space, test::twin_target(), {}, recording, twin_options(60));
+  RunRecord record;
+  Objective obj(c.space, test::twin_target(), {}, recording_model(c.space, 0.002, record),
+                twin_options(60));
   ASSERT_TRUE(run_calibration(obj, c).ok);
-  std::size_t at_start = 0;
-  for (const Point& x : runs)
-    at_start += std::abs(x[0] / start[0] - 1) < 1e-12 && std::abs(x[1] / start[1] - 1) < 1e-12;
+  const std::size_t at_start = record.near(start);
   EXPECT_EQ(at_start, 1u) << "the start was run " << at_start << " times";
 }
 
@@ -234,18 +250,9 @@ TEST(TwinExperiment, TheGlobalStagesBestIsOneEvaluation) {
       {c.space[1].path, "Eb", io::Dim::Pressure, 0.05e6, 5e6, 3e6, Scale::log}});
   c.optimizer.global_stage = "direct_l";
   c.optimizer.global_evaluations = 20;
-  const BatchModel inner = fake_model(0.002);
-  std::mutex m;
-  std::vector<Point> runs;
-  const BatchModel recording = [&](const std::vector<ModelInput>& in) {
-    {
-      std::lock_guard<std::mutex> lock(m);
-      for (const auto& i : in)
-        runs.push_back({i.values.at(c.space[0].path), i.values.at(c.space[1].path)});
-    }
-    return inner(in);
-  };
-  Objective obj(c.space, test::twin_target(), {}, recording, twin_options(80));
+  RunRecord record;
+  Objective obj(c.space, test::twin_target(), {}, recording_model(c.space, 0.002, record),
+                twin_options(80));
   // The hand-off point: the best evaluation of the start and the global stage.
   Point best;
   double best_objective = 0;
@@ -261,9 +268,7 @@ TEST(TwinExperiment, TheGlobalStagesBestIsOneEvaluation) {
   const Point handoff = best;
   ASSERT_NE(c.space.from_unit(c.space.to_unit(handoff)), handoff)
       << "the plain round trip keeps the hand-off point's bits: the test would show nothing";
-  std::size_t near = 0;
-  for (const Point& x : runs)
-    near += std::abs(x[0] / handoff[0] - 1) < 1e-12 && std::abs(x[1] / handoff[1] - 1) < 1e-12;
+  const std::size_t near = record.near(handoff);
   EXPECT_EQ(near, 1u) << "the global stage's best point was run " << near << " times";
   // And Ceres started there: its first Jacobian's stencil (jacobian.cpp) around the hand-off.
   ASSERT_NE(handoff, c.space.from_unit(c.space.to_unit(c.space.start())))
@@ -271,10 +276,7 @@ TEST(TwinExperiment, TheGlobalStagesBestIsOneEvaluation) {
   std::vector<double> up = c.space.to_unit(handoff);
   up[0] = std::min(1.0, up[0] + c.optimizer.fd_step);
   const Point stencil = c.space.from_unit(up);
-  std::size_t at_stencil = 0;
-  for (const Point& x : runs)
-    at_stencil += std::abs(x[0] / stencil[0] - 1) < 1e-12 && std::abs(x[1] / stencil[1] - 1) < 1e-12;
-  EXPECT_EQ(at_stencil, 1u) << "Ceres did not start at the global stage's best point";
+  EXPECT_EQ(record.near(stencil), 1u) << "Ceres did not start at the global stage's best point";
 }
 
 // The noise-floor rule on the steps it was made for (Ceres' IterationSummary values, printed
