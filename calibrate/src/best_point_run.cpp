@@ -36,14 +36,19 @@ std::string best_point_fidelity_warning(const CalibrationConfig& config,
   if (result.refine.ok)
     return warning + " This calibration refined its fit at `" + result.refine.fidelity +
            "`: see that result.";
-  // The check at `standard`, as a command: the fitted point's overrides but its level, at the
-  // target's pressures.
-  std::string command = "triaxial --scene '" + config.scene_file + "' --fidelity standard";
+  // The check at `full`, as a command: the fitted point's overrides but its level, at the
+  // target's pressures, strength only, with the shortcuts the full-scale reference sets used
+  // (reports/fidelity/full_s28/).
+  std::string command = "triaxial --scene '" + config.scene_file +
+                        "' --fidelity full --stop-after-peak --set numerics.density_scaling=3 "
+                        "--set numerics.timestep_safety=1.1 --set "
+                        "numerics.generation_timestep_safety=0.8";
   for (const TestRequest& req : test_requests(objective.target(), config.weights))
     command += " --confining '" + io::format_quantity(req.sigma_3, io::Dim::Pressure) + "'";
   for (const auto& [path, value] : overrides)
     if (path != "specimen.fidelity") command += " --set '" + path + "=" + value + "'";
-  return warning + " That command here (1-2 min a pressure on one core): `" + command + "`";
+  return warning + " That command here (on 2 cores: 6-16 min to generate, then 7-25 min a "
+                   "pressure): `" + command + "`";
 }
 
 std::string write_best_point_run(const std::string& dir, const CalibrationConfig& config,

@@ -26,8 +26,12 @@ optimizer:
   function_tolerance: 1.0e-4
   parameter_tolerance: 1.0e-3
 # calib was checked against standard for ball friction 0.3-0.7 only, and group A fits mu near
-# 1, where calib is 4-6 % weak in q_f (reports/fidelity/levels/README.md, section 8): the fit
-# is corrected at standard (session 25; about 1.5 min a step on two cores).
+# 1, where calib was 4-6 % weak in q_f (reports/fidelity/levels/README.md, section 8): the fit
+# is corrected at standard (session 25; about 1.5 min a step on two cores). Session 28 re-picked
+# calib against `full`, which is 11-22 % stronger than standard at group B's Table 1 point
+# (reports/fidelity/full_s28/): this refine now corrects towards a level known to be weak, and
+# calib has not been checked against full at mu near 1. Kept until a full-scale set at group
+# A's fit says which to trust.
 refine:
   fidelity: standard
   iterations: 6

@@ -31,18 +31,23 @@ const std::vector<Fidelity>& levels() {
       // name, D, H, matrix d, max d, inertial-number limit, solid-fraction scale
       // [, shear overlap fraction]
       {"ci", 0.08, 0.16, 10e-3, 16e-3, 2.5e-3, 0.80},     // ~ 500 balls
-      // The calibration level: its solid-fraction and bond-gap factors (session 21) and its
-      // wall-friction factor (session 24) were picked from small grids by the fidelity study
-      // against the standard reference (reports/fidelity/levels/).
+      // The calibration level. Its solid-fraction, bond-gap and wall-friction factors were
+      // picked in session 28 against the `full` references at group B's Table 1 point and at
+      // the session-27 main-job fit, from three small grids (reports/fidelity/full_s28/).
+      // Before session 28 they were 0.82, 1.5 and 0.8, picked against `standard` (sessions 21
+      // and 24), which is 11-22 % weaker than `full` in q_f. Its overlap guard while shearing
+      // is full's 1.0: at this density a sound pair (a 10 mm and an 11.5 mm ball) passed 0.5
+      // of their mean radius at 1.6 MPa (seed 116 at the main-job fit, q rising smoothly).
       {.name = "calib", .specimen_diameter = 0.10, .specimen_height = 0.20,
        .matrix_ball_diameter = 10e-3, .max_ball_diameter = 20e-3, .max_inertial_number = 3e-3,
-       .solid_fraction_scale = 0.82, .bond_gap_scale = 1.5, .wall_friction_scale = 0.8,
-       .checked_friction_min = 0.3, .checked_friction_max = 0.7,
+       .solid_fraction_scale = 0.89375, .shear_overlap_fraction = 1.0, .bond_gap_scale = 3.5,
+       .wall_friction_scale = 1.1,
+       .checked_friction_min = 0.5, .checked_friction_max = 0.68,
        .checked_note =
-           "at the points checked there (ball friction 0.3, 0.5, 0.65 and 0.68) calib's phi "
-           "was within 0.51 deg and its c within 8.1 kPa of standard's; at 0.99 it was 4-6 % weak in q_f, 1.2 deg low in phi on group A's scene "
-           "and 20 kPa low in c on group B's (reports/fidelity/levels/README.md, sections 7 "
-           "and 8)"},  // ~ 1,000 balls
+           "at the two points checked there (group B's Table 1 point, ball friction 0.5, and "
+           "session 27's main-job fit, 0.678) calib's phi was within 0.46 deg and its c within "
+           "5.5 kPa of full's, on 48 seeds that chose nothing; outside that range it has not "
+           "been checked against full (reports/fidelity/full_s28/README.md)"},  // ~ 1,100 balls
       {"fast", 0.12, 0.24, 10e-3, 24e-3, 3e-3, 0.82},     // ~ 1,700 balls
       {"standard", 0.20, 0.40, 8e-3, 33e-3, 1e-3, 0.88},  // ~ 13,000 balls
       {"high", 0.305, 0.61, 7e-3, 51.2e-3, 1e-3, 0.95},   // ~ 68,000 balls
@@ -104,9 +109,9 @@ std::string fidelity_range_warning(const Scene& scene) {
   std::snprintf(range, sizeof range, "ball friction %.4g is outside %.3g-%.3g", mu,
                 f.checked_friction_min, f.checked_friction_max);
   return std::string(range) + ", the range over which the fidelity level `" + f.name +
-         "` was checked against `standard`: " + f.checked_note +
-         ". Check this result at `standard` (triaxial --fidelity standard with the fitted "
-         "values), or calibrate at a larger level.";
+         "` was checked against `full`: " + f.checked_note +
+         ". Check this result at `full` (triaxial --fidelity full with the fitted values; "
+         "about half an hour a pressure on 2 cores).";
 }
 
 std::vector<std::string> fidelity_names() {

@@ -271,8 +271,8 @@ curve:
   }
 }
 
-// The ball-friction range over which `calib` was checked against `standard` (0.3-0.7,
-// reports/fidelity/levels/README.md): a scene outside it is warned, naming the friction, the
+// The ball-friction range over which `calib` was checked against `full` (0.5-0.68,
+// reports/fidelity/full_s28/README.md): a scene outside it is warned, naming the friction, the
 // range and the check; inside it, or at a level without such a check, nothing is said.
 TEST(SceneValidation, FidelityRangeWarningNamesTheFrictionAndTheRange) {
   const std::string file = kConfigs + "/scenes/weng2013_groupB.yaml";
@@ -281,14 +281,15 @@ TEST(SceneValidation, FidelityRangeWarningNamesTheFrictionAndTheRange) {
         file, {{"specimen.fidelity", fidelity}, {"materials.ball_ball.friction", mu}}));
   };
   const std::string w = warning("calib", "0.988913");
-  EXPECT_NE(w.find("ball friction 0.9889 is outside 0.3-0.7"), std::string::npos) << w;
-  EXPECT_NE(w.find("`calib` was checked against `standard`"), std::string::npos) << w;
-  EXPECT_NE(w.find("4-6 % weak in q_f"), std::string::npos) << w;
-  EXPECT_NE(w.find("Check this result at `standard`"), std::string::npos) << w;
-  EXPECT_NE(warning("calib", "0.2"), "");
+  EXPECT_NE(w.find("ball friction 0.9889 is outside 0.5-0.68"), std::string::npos) << w;
+  EXPECT_NE(w.find("`calib` was checked against `full`"), std::string::npos) << w;
+  EXPECT_NE(w.find("reports/fidelity/full_s28"), std::string::npos) << w;
+  EXPECT_NE(w.find("Check this result at `full`"), std::string::npos) << w;
+  EXPECT_NE(warning("calib", "0.3"), "");
+  EXPECT_NE(warning("calib", "0.69"), "");
   EXPECT_EQ(warning("calib", "0.5"), "");
-  EXPECT_EQ(warning("calib", "0.7"), "");  // the range's ends are inside it
-  EXPECT_EQ(warning("calib", "0.3"), "");
+  EXPECT_EQ(warning("calib", "0.68"), "");  // the range's ends are inside it
+  EXPECT_EQ(warning("calib", "0.6"), "");
   EXPECT_EQ(warning("standard", "0.988913"), "");
   EXPECT_EQ(warning("ci", "0.988913"), "");
 }

@@ -94,17 +94,16 @@ TEST(TriaxialSpecimen, GroupBRunInstallsBonds) {
 }
 
 // Reference: the same run with the product gap given directly. A level's bond-gap scale
-// multiplies the scene's gap before the bonds go in: calib (scale 1.5) with the scene's 0.5 mm
-// installs exactly the bonds of scale 1 with 0.5 mm x 1.5, and more than scale 1 with 0.5 mm.
+// multiplies the scene's gap before the bonds go in: calib (scale 3.5) with the scene's 0.5 mm
+// installs exactly the bonds of scale 1 with 0.5 mm x 3.5, and more than scale 1 with 0.5 mm.
 TEST(TriaxialSpecimen, LevelBondGapScaleWidensTheScenesGap) {
   const Scene calib = testing::group_b(
       {{"specimen.fidelity", "calib"}, {"protocol.max_axial_strain", "0.0005"}});
-  ASSERT_EQ(calib.specimen.fidelity.bond_gap_scale, 1.5);
-  ASSERT_EQ(calib.specimen.fidelity.wall_friction_scale, 0.8);
+  ASSERT_EQ(calib.specimen.fidelity.bond_gap_scale, 3.5);
   const auto spec = testing::cached_specimen(calib);
   Scene direct = calib;
   direct.specimen.fidelity.bond_gap_scale = 1.0;
-  direct.materials.bond_gap = calib.materials.bond_gap * 1.5;
+  direct.materials.bond_gap = calib.materials.bond_gap * 3.5;
   Scene unscaled = calib;
   unscaled.specimen.fidelity.bond_gap_scale = 1.0;
   const TriaxialResult a = run_triaxial(calib, {.sigma_3 = 0.8e6}, spec);

@@ -36,10 +36,13 @@ struct Fidelity {
   double matrix_ball_diameter = 4.7e-3;  // m (coarsened matrix at reduced levels)
   double max_ball_diameter = 51.2e-3;    // m (grading truncated above)
   double max_inertial_number = 1e-3;     // loading-rate limit of this level
-  // A truncated grading packs less densely than the full one, so a reduced level keeps the
-  // relative density: its solid fraction is this factor times the scene's (1 - porosity).
-  // Assumed from random-close-packing fractions (about 0.64 for a narrow grading against about
-  // 0.8 for the paper's 11:1 grading); the fidelity study measures what it costs.
+  // A reduced level's solid fraction is this factor times the scene's (1 - porosity). The
+  // factors of ci, fast, standard and high were assumed to keep the relative density of the
+  // truncated grading (random-close-packing fractions of about 0.64 for a narrow grading against
+  // about 0.8 for the paper's 11:1 grading). Session 28 measured that this makes them weaker
+  // than `full`: at `standard`, 0.88 gives q_f 18 % below full's at 0.2 MPa and 1.0 within 3 %
+  // (at 0.8 and 1.6 MPa its overlap guard stopped those tests; reports/fidelity/full_s28/).
+  // `calib`'s factor is picked against `full`.
   double solid_fraction_scale = 1.0;
   // The overlap guard's fraction while shearing (dem::overlap_limit). 0.5 keeps a small
   // ball's centre outside a large one; `full` needs 1.0 (a small ball may sink its whole radius
@@ -49,18 +52,19 @@ struct Fidelity {
   double shear_overlap_fraction = 0.5;
   // The scene's bond gap is multiplied by this before the bonds are installed. A coarser matrix
   // with the scene's gap bonds fewer neighbours per ball than the reference does; `calib`
-  // widens its gap by a factor picked by the fidelity study (reports/fidelity/levels/).
+  // widens its gap by a factor picked against `full` (reports/fidelity/full_s28/).
   double bond_gap_scale = 1.0;
   // The walls' friction (platens and cylinder, materials.ball_facet) is multiplied by this
   // while the specimen is consolidated and sheared. A rough wall locks the layer of balls
   // that touches it; with coarser balls in a smaller specimen that layer is a larger part of
   // it (a matrix ball is 5 % of calib's height and 20 % of its radius, against 2 % and 8 % at
-  // standard), so the same friction adds more strength. `calib` scales it by a factor picked
-  // by the fidelity study (reports/fidelity/levels/wall_friction/).
+  // standard), so the same friction adds more strength. From session 24 to 27 `calib` ran its
+  // walls at 0.8 (picked against `standard`, reports/fidelity/levels/wall_friction/); against
+  // `full` it runs them at the scene's friction (session 28).
   double wall_friction_scale = 1.0;
-  // The balls' friction over which the level was checked against `standard` (the fidelity
-  // study, at several fitted points) and where that check is written; both empty at levels
-  // not checked so. fidelity_range_warning() names a scene outside it.
+  // The balls' friction over which the level was checked against `full` (the fidelity
+  // study, at the points full-scale references were run) and where that check is written;
+  // both empty at levels not checked so. fidelity_range_warning() names a scene outside it.
   double checked_friction_min = 0.0, checked_friction_max = 0.0;
   const char* checked_note = "";
 };
