@@ -5,9 +5,10 @@ name: weng2013_groupB
 scene: scenes/weng2013_groupB.yaml
 target: weng2013_groupB
 model: dem
-# calib, not ci, since session 21: at group B's Table 1 point ci's c is about 12 kPa below the
-# standard level's, calib's about 4 (reports/fidelity/levels/). This run takes about 55 s
-# (session 26; 16 evaluations: Ceres stops at the noise floor, optimizer.predicted_tolerance).
+# calib, not ci, since session 21. Since session 28 calib is picked against the full-scale
+# specimen: on new seeds its phi is within 0.46 deg and its c within 5.5 kPa of full's at Table 1
+# and at session 27's fit, where ci's c is 57-64 kPa low (reports/fidelity/full_s28/). This run
+# takes about 112 s (session 28: 29 evaluations, 102 s, then the rerun of the fitted point).
 fidelity: calib
 seeds: [1, 2]
 # At ci fidelity the truncated grading needs the paper's dense generation (mu_gen 0.01) to
