@@ -47,8 +47,7 @@ std::string best_point_fidelity_warning(const CalibrationConfig& config,
     command += " --confining '" + io::format_quantity(req.sigma_3, io::Dim::Pressure) + "'";
   for (const auto& [path, value] : overrides)
     if (path != "specimen.fidelity") command += " --set '" + path + "=" + value + "'";
-  return warning + " That command here (on 2 cores: 6-16 min to generate, then 7-25 min a "
-                   "pressure): `" + command + "`";
+  return warning + " That command here: `" + command + "`";
 }
 
 std::string write_best_point_run(const std::string& dir, const CalibrationConfig& config,

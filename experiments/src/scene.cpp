@@ -44,8 +44,8 @@ const std::vector<Fidelity>& levels() {
        .wall_friction_scale = 1.1,
        .checked_friction_min = 0.5, .checked_friction_max = 0.68,
        .checked_note =
-           "at the two points checked there (group B's Table 1 point, ball friction 0.5, and "
-           "session 27's main-job fit, 0.678) calib's phi was within 0.46 deg and its c within "
+           "at the two points checked there, on group B's scene (its Table 1 point, ball friction "
+           "0.5, and session 27's main-job fit, 0.678), calib's phi was within 0.46 deg and its c within "
            "5.5 kPa of full's, on 48 seeds that chose nothing; outside that range it has not "
            "been checked against full (reports/fidelity/full_s28/README.md)"},  // ~ 1,100 balls
       {"fast", 0.12, 0.24, 10e-3, 24e-3, 3e-3, 0.82},     // ~ 1,700 balls
@@ -110,8 +110,8 @@ std::string fidelity_range_warning(const Scene& scene) {
                 f.checked_friction_min, f.checked_friction_max);
   return std::string(range) + ", the range over which the fidelity level `" + f.name +
          "` was checked against `full`: " + f.checked_note +
-         ". Check this result at `full` (triaxial --fidelity full with the fitted values; "
-         "about half an hour a pressure on 2 cores).";
+         ". Check this result at `full` (triaxial --fidelity full with the fitted values; on 2 "
+         "cores 6-16 min to generate, then 5-25 min a pressure).";
 }
 
 std::vector<std::string> fidelity_names() {

@@ -99,7 +99,11 @@ TEST(TriaxialSpecimen, GroupBRunInstallsBonds) {
 TEST(TriaxialSpecimen, LevelBondGapScaleWidensTheScenesGap) {
   const Scene calib = testing::group_b(
       {{"specimen.fidelity", "calib"}, {"protocol.max_axial_strain", "0.0005"}});
+  // The factors session 28 picked against `full` (reports/fidelity/full_s28/README.md).
   ASSERT_EQ(calib.specimen.fidelity.bond_gap_scale, 3.5);
+  ASSERT_EQ(calib.specimen.fidelity.solid_fraction_scale, 0.89375);
+  ASSERT_EQ(calib.specimen.fidelity.wall_friction_scale, 1.1);
+  ASSERT_EQ(calib.specimen.fidelity.shear_overlap_fraction, 1.0);
   const auto spec = testing::cached_specimen(calib);
   Scene direct = calib;
   direct.specimen.fidelity.bond_gap_scale = 1.0;

@@ -49,6 +49,7 @@ struct Fidelity {
   // into a gravel ball): its 4.7 mm / 44.7 mm pairs get the soft deformability spring
   // pi rmin^2 E* / (ri + rj), 5x softer than a matrix-matrix pair, and in a sound run at
   // 0.8 MPa one reached 0.5 x 2 rmin at 4.15 % axial strain, q 3.27 MPa and rising smoothly.
+  // `calib` takes 1.0 too since session 28 (its denser packing; see its entry in scene.cpp).
   double shear_overlap_fraction = 0.5;
   // The scene's bond gap is multiplied by this before the bonds are installed. A coarser matrix
   // with the scene's gap bonds fewer neighbours per ball than the reference does; `calib`
@@ -60,7 +61,7 @@ struct Fidelity {
   // it (a matrix ball is 5 % of calib's height and 20 % of its radius, against 2 % and 8 % at
   // standard), so the same friction adds more strength. From session 24 to 27 `calib` ran its
   // walls at 0.8 (picked against `standard`, reports/fidelity/levels/wall_friction/); against
-  // `full` it runs them at the scene's friction (session 28).
+  // `full` it runs them at 1.1 (session 28, reports/fidelity/full_s28/).
   double wall_friction_scale = 1.0;
   // The balls' friction over which the level was checked against `full` (the fidelity
   // study, at the points full-scale references were run) and where that check is written;

@@ -1,11 +1,6 @@
-# The `calib` level (session 28: solid-fraction scale 0.8875, bond-gap scale 3.5, walls at 0.8
-# of the scene's friction) against the `full` reference at group B's Table 1 point, on seeds
-# 17-64, which chose nothing (the factors were picked on seeds 1-16). The reference is the two
-# full-scale sets of reports/fidelity/full_s27/, strength only (stopped after the peak, no
-# loops), so this study runs without loops too.
-#
-#   build/release/bin/fidelity_study --study configs/studies/calib_vs_full_s28.yaml --out DIR \
-#       --reference-csv reports/fidelity/full_s28/reference_table1.csv
+# Session 28, as it ran: the `calib` level of an uncommitted tree (solid-fraction scale 0.8875,
+# bond-gap scale 3.5, walls at 1.0 of the scene's friction) against the `full` reference at
+# group B's Table 1 point, seeds 65-112. At HEAD calib's factors differ (README.md section 3).
 name: calib_vs_full_s28
 scene: ../../../../configs/scenes/weng2013_groupB.yaml
 confining_pressures: [0.2 MPa, 0.8 MPa, 1.6 MPa]
