@@ -10,6 +10,7 @@ come from the test's results.h5. Usage (from the repository root):
         SEED:failure.csv:results.h5[,results.h5...] ...
 """
 import csv
+import os
 import sys
 
 import h5py
@@ -22,7 +23,7 @@ def tests_of(h5_files):
     out = {}
     for name in h5_files:
         with h5py.File(name, "r") as f:
-            for key, t in f["tests"].items():
+            for t in f["tests"].values():
                 if not int(t.attrs["ok"]):
                     continue  # a failed attempt that a later file reran
                 out[round(float(t.attrs["sigma_3"]))] = {
@@ -51,7 +52,6 @@ def main(argv):
                 ""]))
     with open(argv[1] + ".tmp", "w") as out:
         out.write("\n".join(lines) + "\n")
-    import os
     os.replace(argv[1] + ".tmp", argv[1])
 
 
